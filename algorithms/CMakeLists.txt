@@ -1,0 +1,10 @@
+# algorithms: optimizers. Each knows only framework/.
+add_library(starling_algorithms
+  src/pso.cpp
+  src/register.cpp
+)
+add_library(starling::algorithms ALIAS starling_algorithms)
+target_include_directories(starling_algorithms PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(starling_algorithms PUBLIC starling::framework PRIVATE starling_warnings)

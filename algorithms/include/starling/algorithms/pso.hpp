@@ -1,0 +1,42 @@
+#pragma once
+// Particle swarm optimisation as the paper (section 3.1) and its public code run it: inertia w
+// damped by a constant factor after every iteration, cognitive and social coefficients c1, c2,
+// velocities limited to a fraction of each genotype range, and a particle that leaves its box is
+// put back on the boundary with its velocity reversed. With the spherical-chain encoding this is
+// SPSO; with phase-angle, theta-PSO. The encoding is the only difference.
+//
+// update = synchronous (the paper's algorithm 1): the whole swarm moves, is evaluated as one
+// batch, then the global best is updated. update = asynchronous (the public code): the global
+// best is updated as soon as any particle improves on it, particle by particle.
+
+#include "starling/optimizer.hpp"
+#include "starling/parameters.hpp"
+
+namespace starling::algorithms {
+
+class Pso {
+public:
+    struct Settings {
+        std::size_t population = 500;
+        double inertia = 1.0;
+        double inertia_damping = 0.98;
+        double c1 = 1.5;
+        double c2 = 1.5;
+        double velocity_fraction = 0.5;
+        bool asynchronous = false;
+    };
+
+    explicit Pso(Settings settings) : settings_(settings) {}
+    explicit Pso(const ParameterSet& parameters);
+
+    std::string name() const { return "pso"; }
+    const Settings& settings() const { return settings_; }
+    void optimize(Run& run) const;
+
+    static std::vector<ParameterSpec> parameters();
+
+private:
+    Settings settings_;
+};
+
+}  // namespace starling::algorithms

@@ -1,0 +1,103 @@
+#include "starling/algorithms/pso.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace starling::algorithms {
+
+std::vector<ParameterSpec> Pso::parameters() {
+    return {
+        integer_parameter("population", 500, 2, 1e7, "number of particles (the paper: 500)"),
+        real_parameter("w", 1.0, 0.0, 10.0, "initial inertia weight"),
+        real_parameter("w_damping", 0.98, 0.0, 1.0, "inertia is multiplied by this every iteration"),
+        real_parameter("c1", 1.5, 0.0, 10.0, "cognitive coefficient (pull to the personal best)"),
+        real_parameter("c2", 1.5, 0.0, 10.0, "social coefficient (pull to the global best)"),
+        real_parameter("velocity_fraction", 0.5, 0.0, 1.0,
+                       "velocity limit as a fraction of each genotype range"),
+        choice_parameter("update", "synchronous", {"synchronous", "asynchronous"},
+                         "when the global best moves: after the whole swarm (the paper's "
+                         "algorithm 1) or after each particle (the public code)"),
+    };
+}
+
+Pso::Pso(const ParameterSet& p)
+    : settings_{std::size_t(p.integer("population")), p.real("w"),   p.real("w_damping"),
+                p.real("c1"),
+                p.real("c2"),
+                p.real("velocity_fraction"),
+                p.text("update") == "asynchronous"} {}
+
+void Pso::optimize(Run& run) const {
+    const auto D = Eigen::Index(run.dimension());
+    const auto M = Eigen::Index(settings_.population);
+    const Bounds& box = run.bounds();
+    Random& rng = run.random();
+    const Vector vmax = settings_.velocity_fraction * (box.upper - box.lower);
+
+    Matrix X(D, M), V = Matrix::Zero(D, M);
+    for (Eigen::Index i = 0; i < M; ++i)
+        for (Eigen::Index d = 0; d < D; ++d) X(d, i) = rng.uniform(box.lower[d], box.upper[d]);
+    std::vector<double> f(std::size_t(M), std::numeric_limits<double>::infinity());
+    run.evaluate(X, f);
+
+    Matrix P = X;  // personal bests
+    std::vector<double> pf = f;
+    Eigen::Index g = Eigen::Index(std::min_element(pf.begin(), pf.end()) - pf.begin());
+    Vector global = P.col(g);
+    double global_f = pf[std::size_t(g)];
+    run.end_initialization();
+
+    // Moves particle i one step; returns nothing, X and V are updated in place.
+    auto move = [&](Eigen::Index i, double w) {
+        for (Eigen::Index d = 0; d < D; ++d) {
+            const double r1 = rng.uniform();
+            const double r2 = rng.uniform();
+            double v = w * V(d, i) + settings_.c1 * r1 * (P(d, i) - X(d, i)) +
+                       settings_.c2 * r2 * (global[d] - X(d, i));
+            v = std::clamp(v, -vmax[d], vmax[d]);
+            double x = X(d, i) + v;
+            if (x < box.lower[d] || x > box.upper[d]) {
+                v = -v;  // "velocity mirroring": it moves back next time
+                x = std::clamp(x, box.lower[d], box.upper[d]);
+            }
+            V(d, i) = v;
+            X(d, i) = x;
+        }
+    };
+
+    double w = settings_.inertia;
+    while (!run.should_stop()) {
+        if (settings_.asynchronous) {
+            for (Eigen::Index i = 0; i < M && run.remaining_evaluations() > 0; ++i) {
+                move(i, w);
+                const double fi = run.evaluate(column(MatrixView(X), i));
+                if (fi < pf[std::size_t(i)]) {
+                    pf[std::size_t(i)] = fi;
+                    P.col(i) = X.col(i);
+                    if (fi < global_f) {
+                        global_f = fi;
+                        global = X.col(i);
+                    }
+                }
+            }
+        } else {
+            for (Eigen::Index i = 0; i < M; ++i) move(i, w);
+            run.evaluate(X, f);
+            for (Eigen::Index i = 0; i < M; ++i) {
+                if (f[std::size_t(i)] < pf[std::size_t(i)]) {
+                    pf[std::size_t(i)] = f[std::size_t(i)];
+                    P.col(i) = X.col(i);
+                }
+            }
+            g = Eigen::Index(std::min_element(pf.begin(), pf.end()) - pf.begin());
+            if (pf[std::size_t(g)] < global_f) {
+                global_f = pf[std::size_t(g)];
+                global = P.col(g);
+            }
+        }
+        w *= settings_.inertia_damping;
+        run.end_iteration();
+    }
+}
+
+}  // namespace starling::algorithms

@@ -1,0 +1,13 @@
+# The `starling` executable: finds every component through the registry.
+add_executable(starling
+  main.cpp
+  builtin_components.cpp
+  command_list.cpp
+  command_run.cpp
+)
+target_link_libraries(starling PRIVATE
+  starling::framework starling::algorithms starling::problems
+  ${STARLING_BUILTIN_PLUGIN_TARGETS}
+  Boost::program_options starling_warnings)
+target_include_directories(starling PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(starling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,31 @@
+# framework: concepts, run machinery, registry, configuration, encodings. Knows no algorithm,
+# problem or plugin.
+configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+
+add_library(starling_framework
+  src/types.cpp
+  src/error.cpp
+  src/random.cpp
+  src/termination.cpp
+  src/parameters.cpp
+  src/registry.cpp
+  src/encoding.cpp
+  src/run.cpp
+  src/solve.cpp
+  src/experiment.cpp
+  src/runner.cpp
+  src/encodings/cartesian.cpp
+  src/encodings/phase_angle.cpp
+  src/encodings/spherical_chain.cpp
+  src/encodings/hyperspherical.cpp
+  src/encodings/register.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+)
+add_library(starling::framework ALIAS starling_framework)
+target_include_directories(starling_framework PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(starling_framework
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt yaml-cpp Threads::Threads
+  PRIVATE starling_warnings)
+target_compile_features(starling_framework PUBLIC cxx_std_20)

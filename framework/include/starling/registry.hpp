@@ -1,0 +1,105 @@
+#pragma once
+// The registry: every algorithm, problem and encoding is found here by name. Built-in
+// components and third-party plugins register the same way, through a function
+//   void register_components(starling::Registry&)
+// so nothing in framework/ names any of them.
+
+#include "starling/encoding.hpp"
+#include "starling/optimizer.hpp"
+#include "starling/parameters.hpp"
+#include "starling/problem.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace starling {
+
+// What a problem factory may need beyond its parameters: the folder relative paths in the
+// configuration (a scenario file, a DEM) are resolved against.
+struct ProblemContext {
+    std::filesystem::path base_directory = ".";
+};
+
+struct AlgorithmEntry {
+    ComponentInfo info;
+    // The encoding this name pairs the optimizer with unless the user chooses another:
+    // "spso" is PSO with "spherical-chain", "theta-pso" PSO with "phase-angle".
+    std::string default_encoding = "cartesian";
+    std::string reference;  // the paper or book the implementation follows
+    std::function<AnyOptimizer(const ParameterSet&)> make;
+    std::string origin;  // set by the registry: "built-in" or the plugin file
+};
+
+struct ProblemEntry {
+    ComponentInfo info;
+    std::function<AnyProblem(const ParameterSet&, const ProblemContext&)> make;
+    // How runs of this problem are labelled when the user gives no label (e.g. the scenario's
+    // file name); empty means the registered name.
+    std::function<std::string(const ParameterSet&)> default_label;
+    std::string origin;
+};
+
+struct EncodingEntry {
+    ComponentInfo info;
+    std::function<AnyEncoding(const ParameterSet&, const EncodingContext&)> make;
+    std::string origin;
+};
+
+// A subcommand of `starling` that a plugin adds (the path-planning plugin adds `plan` and
+// `evaluate`). args are the words after the command's name.
+struct CommandEntry {
+    std::string name;
+    std::string summary;
+    std::function<int(const std::vector<std::string>& args, const class Registry& registry)> run;
+    std::string origin;
+};
+
+class Registry {
+public:
+    // Adding a name that is already registered throws starling::Error naming both origins.
+    void add(AlgorithmEntry entry);
+    void add(ProblemEntry entry);
+    void add(EncodingEntry entry);
+    void add(CommandEntry entry);
+
+    // Lookups by name throw starling::Error listing the valid names.
+    const AlgorithmEntry& algorithm(const std::string& name) const;
+    const ProblemEntry& problem(const std::string& name) const;
+    const EncodingEntry& encoding(const std::string& name) const;
+    const AlgorithmEntry* find_algorithm(const std::string& name) const;
+    const ProblemEntry* find_problem(const std::string& name) const;
+    const EncodingEntry* find_encoding(const std::string& name) const;
+    const CommandEntry* find_command(const std::string& name) const;
+
+    const std::map<std::string, AlgorithmEntry>& algorithms() const { return algorithms_; }
+    const std::map<std::string, ProblemEntry>& problems() const { return problems_; }
+    const std::map<std::string, EncodingEntry>& encodings() const { return encodings_; }
+    const std::map<std::string, CommandEntry>& commands() const { return commands_; }
+
+    // Where entries added from now on come from ("built-in", or a plugin's path).
+    void set_origin(std::string origin) { origin_ = std::move(origin); }
+    const std::string& origin() const { return origin_; }
+
+private:
+    std::map<std::string, AlgorithmEntry> algorithms_;
+    std::map<std::string, ProblemEntry> problems_;
+    std::map<std::string, EncodingEntry> encodings_;
+    std::map<std::string, CommandEntry> commands_;
+    std::string origin_ = "built-in";
+};
+
+using RegisterFunction = void (*)(Registry&);
+
+// Builds an encoding of the given name for a problem, with parameters already resolved.
+AnyEncoding make_encoding(const Registry& registry, const std::string& name,
+                          const ParameterSet& parameters, const AnyProblem& problem);
+// The same with every parameter at its default.
+AnyEncoding make_encoding(const Registry& registry, const std::string& name,
+                          const AnyProblem& problem);
+// Every parameter of a component at its default (throws if one is required).
+ParameterSet default_parameters(const ComponentInfo& info);
+
+}  // namespace starling

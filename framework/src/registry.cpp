@@ -1,0 +1,99 @@
+#include "starling/registry.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace starling {
+
+namespace {
+
+template <class Map>
+std::string names_of(const Map& map) {
+    std::vector<std::string> names;
+    for (const auto& [name, entry] : map) names.push_back(name);
+    return names.empty() ? "(none)" : fmt::format("{}", fmt::join(names, ", "));
+}
+
+template <class Entry>
+const std::string& name_of(const Entry& e) {
+    return e.info.name;
+}
+const std::string& name_of(const CommandEntry& e) { return e.name; }
+
+template <class Map, class Entry>
+void add_entry(Map& map, Entry entry, const std::string& kind, const std::string& origin) {
+    entry.origin = origin;
+    const std::string name = name_of(entry);
+    if (name.empty()) throw Error(fmt::format("{} registered from {} has no name", kind, origin));
+    if (auto it = map.find(name); it != map.end())
+        throw Error(fmt::format("{} '{}' from {} is already registered by {}", kind, name, origin,
+                                it->second.origin));
+    map.emplace(name, std::move(entry));
+}
+
+template <class Map>
+const auto& lookup(const Map& map, const std::string& name, const std::string& kind) {
+    auto it = map.find(name);
+    if (it == map.end())
+        throw Error(fmt::format("unknown {} '{}'; known {}s: {}", kind, name, kind, names_of(map)));
+    return it->second;
+}
+
+}  // namespace
+
+void Registry::add(AlgorithmEntry entry) {
+    add_entry(algorithms_, std::move(entry), "algorithm", origin_);
+}
+void Registry::add(ProblemEntry entry) {
+    add_entry(problems_, std::move(entry), "problem", origin_);
+}
+void Registry::add(EncodingEntry entry) {
+    add_entry(encodings_, std::move(entry), "encoding", origin_);
+}
+void Registry::add(CommandEntry entry) {
+    add_entry(commands_, std::move(entry), "command", origin_);
+}
+
+const AlgorithmEntry& Registry::algorithm(const std::string& name) const {
+    return lookup(algorithms_, name, "algorithm");
+}
+const ProblemEntry& Registry::problem(const std::string& name) const {
+    return lookup(problems_, name, "problem");
+}
+const EncodingEntry& Registry::encoding(const std::string& name) const {
+    return lookup(encodings_, name, "encoding");
+}
+const AlgorithmEntry* Registry::find_algorithm(const std::string& name) const {
+    auto it = algorithms_.find(name);
+    return it == algorithms_.end() ? nullptr : &it->second;
+}
+const ProblemEntry* Registry::find_problem(const std::string& name) const {
+    auto it = problems_.find(name);
+    return it == problems_.end() ? nullptr : &it->second;
+}
+const EncodingEntry* Registry::find_encoding(const std::string& name) const {
+    auto it = encodings_.find(name);
+    return it == encodings_.end() ? nullptr : &it->second;
+}
+const CommandEntry* Registry::find_command(const std::string& name) const {
+    auto it = commands_.find(name);
+    return it == commands_.end() ? nullptr : &it->second;
+}
+
+ParameterSet default_parameters(const ComponentInfo& info) {
+    return resolve_parameters(info, {}, ConfigLocation{"<defaults>", info.name});
+}
+
+AnyEncoding make_encoding(const Registry& registry, const std::string& name,
+                          const ParameterSet& parameters, const AnyProblem& problem) {
+    const EncodingEntry& entry = registry.encoding(name);
+    EncodingContext context{problem.bounds(), problem.anchor()};
+    return entry.make(parameters, context);
+}
+
+AnyEncoding make_encoding(const Registry& registry, const std::string& name,
+                          const AnyProblem& problem) {
+    return make_encoding(registry, name, default_parameters(registry.encoding(name).info), problem);
+}
+
+}  // namespace starling

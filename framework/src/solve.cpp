@@ -1,0 +1,38 @@
+#include "starling/solve.hpp"
+
+#include <chrono>
+
+namespace starling {
+
+RunResult solve(const AnyProblem& problem, const AnyEncoding& encoding,
+                const AnyOptimizer& optimizer, const Termination& termination, std::uint64_t seed,
+                std::vector<Observer*> observers, RunOptions options,
+                const std::string& algorithm_label) {
+    TraceRecorder trace;
+    observers.insert(observers.begin(), &trace);
+    const auto start = std::chrono::steady_clock::now();
+    Run run(problem, encoding, termination, seed, observers, options);
+    RunInfo info{problem.name(), algorithm_label.empty() ? optimizer.name() : algorithm_label,
+                 encoding.name(), seed, encoding.genotype_dimension(), termination};
+    run.notify_begin(info);
+    optimizer.optimize(run);
+    run.should_stop();  // settles the stop reason when the optimizer ended on its own
+
+    RunResult result;
+    result.best_fitness = run.best_fitness();
+    result.best_genotype = run.best_genotype();
+    result.best_decision.resize(Eigen::Index(problem.dimension()));
+    encoding.decode(as_span(result.best_genotype), as_span(result.best_decision));
+    result.evaluation = problem.terms(as_span(result.best_decision));
+    result.solution = problem.describe_solution(as_span(result.best_decision));
+    result.evaluations = run.evaluations();
+    result.iterations = run.iteration();
+    result.stop_reason = run.stop_reason();
+    result.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.trace = trace.take();
+    for (Observer* o : observers) o->on_end(result);
+    return result;
+}
+
+}  // namespace starling

@@ -1,0 +1,9 @@
+# problems: benchmark functions. Each knows only framework/.
+add_library(starling_problems
+  src/register.cpp
+)
+add_library(starling::problems ALIAS starling_problems)
+target_include_directories(starling_problems PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(starling_problems PUBLIC starling::framework PRIVATE starling_warnings)

@@ -1,0 +1,10 @@
+#pragma once
+// Registers the benchmark functions of problems/.
+
+#include "starling/registry.hpp"
+
+namespace starling::problems {
+
+void register_components(Registry& registry);
+
+}  // namespace starling::problems
