@@ -1,4 +1,34 @@
+# The test suite: Catch2 (Debian's v2) through ctest. Each folder mirrors a layer and owns its
+# CMakeLists.txt; starling_add_test() is the one way to declare a test program.
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-# Tests read the shared data from here; STARLING_SHARED_DIR points at ../shared by default.
-set(STARLING_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "the shared data folder")
+
+# Tests read the shared data (paper's DEM, reference vectors) from here.
+get_filename_component(_default_shared "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+set(STARLING_SHARED_DIR "${_default_shared}" CACHE PATH "the shared data folder")
+
+add_library(starling_catch_main OBJECT support/catch_main.cpp)
+target_link_libraries(starling_catch_main PUBLIC Catch2::Catch2)
+
+# starling_add_test(NAME <name> SOURCES <files...> LIBRARIES <targets...>)
+function(starling_add_test)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES} $<TARGET_OBJECTS:starling_catch_main>)
+  target_link_libraries(${ARG_NAME} PRIVATE Catch2::Catch2 starling_warnings ${ARG_LIBRARIES})
+  target_include_directories(${ARG_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
+                                                 ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${ARG_NAME} PRIVATE
+    STARLING_SHARED_DIR="${STARLING_SHARED_DIR}"
+    STARLING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STARLING_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    STARLING_EXECUTABLE="$<TARGET_FILE:starling>")
+  catch_discover_tests(${ARG_NAME} TEST_PREFIX "${ARG_NAME}: " PROPERTIES ENVIRONMENT
+                       "STARLING_SHARED_DIR=${STARLING_SHARED_DIR}")
+endfunction()
+
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS test_dirs)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

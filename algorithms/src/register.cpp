@@ -12,7 +12,7 @@ void add_pso(Registry& registry, const std::string& name, const std::string& sum
     registry.add(AlgorithmEntry{{name, summary, Pso::parameters()},
                                 encoding,
                                 reference,
-                                [](const ParameterSet& p) { return AnyOptimizer(Pso(p)); }});
+                                [](const ParameterSet& p, const Registry&) { return AnyOptimizer(Pso(p)); }});
 }
 
 }  // namespace

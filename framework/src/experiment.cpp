@@ -279,7 +279,7 @@ AnyProblem make_problem(const Registry& registry, const ProblemSetup& setup,
 }
 
 AnyOptimizer make_optimizer(const Registry& registry, const AlgorithmSetup& setup) {
-    return registry.algorithm(setup.name).make(setup.parameters);
+    return registry.algorithm(setup.name).make(setup.parameters, registry);
 }
 
 nlohmann::json to_json(const Termination& t) {

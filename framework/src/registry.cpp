@@ -50,6 +50,9 @@ void Registry::add(ProblemEntry entry) {
 void Registry::add(EncodingEntry entry) {
     add_entry(encodings_, std::move(entry), "encoding", origin_);
 }
+void Registry::add(OperatorEntry entry) {
+    add_entry(operators_, std::move(entry), "operator", origin_);
+}
 void Registry::add(CommandEntry entry) {
     add_entry(commands_, std::move(entry), "command", origin_);
 }
@@ -74,6 +77,9 @@ const ProblemEntry* Registry::find_problem(const std::string& name) const {
 const EncodingEntry* Registry::find_encoding(const std::string& name) const {
     auto it = encodings_.find(name);
     return it == encodings_.end() ? nullptr : &it->second;
+}
+const OperatorEntry& Registry::variation_operator(const std::string& name) const {
+    return lookup(operators_, name, "operator");
 }
 const CommandEntry* Registry::find_command(const std::string& name) const {
     auto it = commands_.find(name);

@@ -8,6 +8,7 @@
 #include "starling/optimizer.hpp"
 #include "starling/parameters.hpp"
 #include "starling/problem.hpp"
+#include "starling/variation.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -29,7 +30,8 @@ struct AlgorithmEntry {
     // "spso" is PSO with "spherical-chain", "theta-pso" PSO with "phase-angle".
     std::string default_encoding = "cartesian";
     std::string reference;  // the paper or book the implementation follows
-    std::function<AnyOptimizer(const ParameterSet&)> make;
+    // The registry is passed so an optimizer can look up named operators (see variation.hpp).
+    std::function<AnyOptimizer(const ParameterSet&, const class Registry&)> make;
     std::string origin;  // set by the registry: "built-in" or the plugin file
 };
 
@@ -48,6 +50,12 @@ struct EncodingEntry {
     std::string origin;
 };
 
+struct OperatorEntry {
+    ComponentInfo info;
+    std::function<std::shared_ptr<const VariationOperator>(const ParameterSet&)> make;
+    std::string origin;
+};
+
 // A subcommand of `starling` that a plugin adds (the path-planning plugin adds `plan` and
 // `evaluate`). args are the words after the command's name.
 struct CommandEntry {
@@ -63,6 +71,7 @@ public:
     void add(AlgorithmEntry entry);
     void add(ProblemEntry entry);
     void add(EncodingEntry entry);
+    void add(OperatorEntry entry);
     void add(CommandEntry entry);
 
     // Lookups by name throw starling::Error listing the valid names.
@@ -72,11 +81,13 @@ public:
     const AlgorithmEntry* find_algorithm(const std::string& name) const;
     const ProblemEntry* find_problem(const std::string& name) const;
     const EncodingEntry* find_encoding(const std::string& name) const;
+    const OperatorEntry& variation_operator(const std::string& name) const;
     const CommandEntry* find_command(const std::string& name) const;
 
     const std::map<std::string, AlgorithmEntry>& algorithms() const { return algorithms_; }
     const std::map<std::string, ProblemEntry>& problems() const { return problems_; }
     const std::map<std::string, EncodingEntry>& encodings() const { return encodings_; }
+    const std::map<std::string, OperatorEntry>& operators() const { return operators_; }
     const std::map<std::string, CommandEntry>& commands() const { return commands_; }
 
     // Where entries added from now on come from ("built-in", or a plugin's path).
@@ -87,6 +98,7 @@ private:
     std::map<std::string, AlgorithmEntry> algorithms_;
     std::map<std::string, ProblemEntry> problems_;
     std::map<std::string, EncodingEntry> encodings_;
+    std::map<std::string, OperatorEntry> operators_;
     std::map<std::string, CommandEntry> commands_;
     std::string origin_ = "built-in";
 };
