@@ -7,6 +7,8 @@ add_executable(starling
   builtin_components.cpp
   command_list.cpp
   command_run.cpp
+  command_stats.cpp
+  command_report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_plugins.cpp
 )
 target_link_libraries(starling PRIVATE

@@ -16,5 +16,7 @@ void register_builtin_plugins(Registry& registry);
 
 int command_list(const std::vector<std::string>& args, const Registry& registry);
 int command_run(const std::vector<std::string>& args, const Registry& registry);
+int command_stats(const std::vector<std::string>& args, const Registry& registry);
+int command_report(const std::vector<std::string>& args, const Registry& registry);
 
 }  // namespace starling::cli

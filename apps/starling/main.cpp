@@ -18,7 +18,9 @@ void print_usage(const starling::Registry& registry) {
         "usage: starling COMMAND [options]   (starling COMMAND --help for each)\n\n"
         "commands:\n"
         "  list        list algorithms, problems and encodings with their parameters\n"
-        "  run         run an experiment (problems x algorithms x runs) from YAML\n",
+        "  run         run an experiment (problems x algorithms x runs) from YAML\n"
+        "  stats       statistics and tables from a results directory\n"
+        "  report      figures and an HTML/Markdown report from a results directory\n",
         starling::version());
     for (const auto& [name, command] : registry.commands())
         fmt::print("  {:<11} {}\n", name, command.summary);
@@ -49,6 +51,8 @@ int main(int argc, char** argv) {
     try {
         if (command == "list") return starling::cli::command_list(args, registry);
         if (command == "run") return starling::cli::command_run(args, registry);
+        if (command == "stats") return starling::cli::command_stats(args, registry);
+        if (command == "report") return starling::cli::command_report(args, registry);
         if (const auto* entry = registry.find_command(command)) return entry->run(args, registry);
         std::cerr << "starling: unknown command '" << command << "'\n\n";
         print_usage(registry);
