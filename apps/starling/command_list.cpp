@@ -2,8 +2,8 @@
 
 #include "starling/parameters.hpp"
 
-#include <boost/program_options.hpp>
 #include <fmt/format.h>
+#include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
 #include <iostream>
@@ -17,9 +17,12 @@ namespace {
 void print_parameters(const ComponentInfo& info) {
     for (const auto& p : info.parameters) {
         std::string range;
-        if (p.min && p.max) range = fmt::format(" [{}, {}]", *p.min, *p.max);
-        else if (p.min) range = fmt::format(" >= {}", *p.min);
-        else if (p.max) range = fmt::format(" <= {}", *p.max);
+        if (p.min && p.max)
+            range = fmt::format(" [{}, {}]", *p.min, *p.max);
+        else if (p.min)
+            range = fmt::format(" >= {}", *p.min);
+        else if (p.max)
+            range = fmt::format(" <= {}", *p.max);
         if (!p.choices.empty()) {
             range = " {";
             for (std::size_t i = 0; i < p.choices.size(); ++i)
@@ -37,9 +40,8 @@ void print_parameters(const ComponentInfo& info) {
 
 int command_list(const std::vector<std::string>& args, const Registry& registry) {
     po::options_description options("starling list [--json] [algorithms|problems|encodings]");
-    options.add_options()("help,h", "show this help")(
-        "json", "print JSON instead of text")("kind", po::value<std::string>(),
-                                              "only this kind: algorithms, problems, encodings");
+    options.add_options()("help,h", "show this help")("json", "print JSON instead of text")(
+        "kind", po::value<std::string>(), "only this kind: algorithms, problems, encodings");
     po::positional_options_description positional;
     positional.add("kind", 1);
     po::variables_map vm;

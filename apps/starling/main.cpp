@@ -5,8 +5,8 @@
 #include "starling/error.hpp"
 #include "starling/version.hpp"
 
-#include <boost/program_options/errors.hpp>
 #include <fmt/format.h>
+#include <boost/program_options/errors.hpp>
 
 #include <iostream>
 

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <set>
@@ -12,12 +12,18 @@ namespace starling {
 
 std::string to_string(ParameterType type) {
     switch (type) {
-        case ParameterType::boolean: return "bool";
-        case ParameterType::integer: return "int";
-        case ParameterType::real: return "real";
-        case ParameterType::text: return "string";
-        case ParameterType::choice: return "choice";
-        case ParameterType::real_list: return "list of reals";
+        case ParameterType::boolean:
+            return "bool";
+        case ParameterType::integer:
+            return "int";
+        case ParameterType::real:
+            return "real";
+        case ParameterType::text:
+            return "string";
+        case ParameterType::choice:
+            return "choice";
+        case ParameterType::real_list:
+            return "list of reals";
     }
     return "?";
 }
@@ -42,10 +48,11 @@ ParameterSpec text_parameter(std::string name, std::optional<std::string> defaul
 }
 ParameterSpec choice_parameter(std::string name, std::string default_value,
                                std::vector<std::string> choices, std::string help) {
-    return {std::move(name), ParameterType::choice, std::move(default_value), {}, {},
+    return {std::move(name),    ParameterType::choice, std::move(default_value), {}, {},
             std::move(choices), std::move(help)};
 }
-ParameterSpec real_list_parameter(std::string name, std::optional<std::vector<double>> default_value,
+ParameterSpec real_list_parameter(std::string name,
+                                  std::optional<std::vector<double>> default_value,
                                   std::string help) {
     ParameterSpec spec{std::move(name), ParameterType::real_list, {}, {}, {}, {}, std::move(help)};
     if (default_value) spec.default_value = *default_value;
@@ -85,11 +92,16 @@ std::string format_value(const ParameterValue& value) {
     return std::visit(
         [](const auto& v) -> std::string {
             using T = std::decay_t<decltype(v)>;
-            if constexpr (std::is_same_v<T, bool>) return v ? "true" : "false";
-            else if constexpr (std::is_same_v<T, std::int64_t>) return std::to_string(v);
-            else if constexpr (std::is_same_v<T, double>) return fmt::format("{}", v);
-            else if constexpr (std::is_same_v<T, std::string>) return v;
-            else return fmt::format("[{}]", fmt::join(v, ", "));
+            if constexpr (std::is_same_v<T, bool>)
+                return v ? "true" : "false";
+            else if constexpr (std::is_same_v<T, std::int64_t>)
+                return std::to_string(v);
+            else if constexpr (std::is_same_v<T, double>)
+                return fmt::format("{}", v);
+            else if constexpr (std::is_same_v<T, std::string>)
+                return v;
+            else
+                return fmt::format("[{}]", fmt::join(v, ", "));
         },
         value);
 }
@@ -100,9 +112,12 @@ std::string expected_text(const ParameterSpec& spec) {
     std::string text = to_string(spec.type);
     if (spec.type == ParameterType::choice)
         text = fmt::format("one of {}", fmt::join(spec.choices, ", "));
-    if (spec.min && spec.max) text += fmt::format(" in [{}, {}]", *spec.min, *spec.max);
-    else if (spec.min) text += fmt::format(" >= {}", *spec.min);
-    else if (spec.max) text += fmt::format(" <= {}", *spec.max);
+    if (spec.min && spec.max)
+        text += fmt::format(" in [{}, {}]", *spec.min, *spec.max);
+    else if (spec.min)
+        text += fmt::format(" >= {}", *spec.min);
+    else if (spec.max)
+        text += fmt::format(" <= {}", *spec.max);
     return text;
 }
 
@@ -159,8 +174,10 @@ ParameterValue convert_scalar(const ParameterSpec& spec, const std::string& text
                 return v;
             }
             case ParameterType::text:
-            case ParameterType::choice: return text;
-            case ParameterType::real_list: return wrong();
+            case ParameterType::choice:
+                return text;
+            case ParameterType::real_list:
+                return wrong();
         }
     } catch (const std::invalid_argument&) {
         return wrong();
@@ -186,8 +203,8 @@ ParameterValue parameter_from_text(const ParameterSpec& spec, const std::string&
         std::size_t start = 0;
         while (start <= body.size() && !body.empty()) {
             const auto comma = body.find(',', start);
-            std::string part = body.substr(start, comma == std::string::npos ? std::string::npos
-                                                                             : comma - start);
+            std::string part =
+                body.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
             part.erase(0, part.find_first_not_of(' '));
             part.erase(part.find_last_not_of(' ') + 1);
             list.push_back(std::get<double>(convert_scalar(element, part, where)));
@@ -211,8 +228,7 @@ ParameterValue parameter_from_yaml(const ParameterSpec& spec, const YAML::Node& 
         ParameterSpec element = spec;
         element.type = ParameterType::real;
         for (std::size_t i = 0; i < node.size(); ++i) {
-            if (!node[i].IsScalar())
-                throw ConfigError(where.index(i), "expected a real number");
+            if (!node[i].IsScalar()) throw ConfigError(where.index(i), "expected a real number");
             list.push_back(
                 std::get<double>(convert_scalar(element, node[i].Scalar(), where.index(i))));
         }
@@ -233,11 +249,13 @@ ParameterSet resolve_parameters(const ComponentInfo& info,
         const ParameterSpec* spec = info.find(name);
         if (!spec) {
             std::vector<std::string> names;
-            for (const auto& p : info.parameters) names.push_back(p.name);
+            for (const auto& p : info.parameters)
+                names.push_back(p.name);
             throw ConfigError(
                 where.child(name),
                 fmt::format("'{}' has no parameter '{}'; its parameters are: {}", info.name, name,
-                            names.empty() ? std::string("(none)") : fmt::format("{}", fmt::join(names, ", "))));
+                            names.empty() ? std::string("(none)")
+                                          : fmt::format("{}", fmt::join(names, ", "))));
         }
         ParameterValue v = value;
         // Integers are accepted where reals are expected.
@@ -262,7 +280,8 @@ nlohmann::json to_json(const ParameterValue& value) {
 
 nlohmann::json to_json(const ParameterSet& set) {
     nlohmann::json j = nlohmann::json::object();
-    for (const auto& [name, value] : set.values()) j[name] = to_json(value);
+    for (const auto& [name, value] : set.values())
+        j[name] = to_json(value);
     return j;
 }
 
@@ -278,7 +297,8 @@ nlohmann::json to_json(const ParameterSpec& spec) {
 
 nlohmann::json to_json(const ComponentInfo& info) {
     nlohmann::json params = nlohmann::json::array();
-    for (const auto& p : info.parameters) params.push_back(to_json(p));
+    for (const auto& p : info.parameters)
+        params.push_back(to_json(p));
     return {{"name", info.name}, {"summary", info.summary}, {"parameters", params}};
 }
 

@@ -10,7 +10,8 @@ namespace {
 template <class Map>
 std::string names_of(const Map& map) {
     std::vector<std::string> names;
-    for (const auto& [name, entry] : map) names.push_back(name);
+    for (const auto& [name, entry] : map)
+        names.push_back(name);
     return names.empty() ? "(none)" : fmt::format("{}", fmt::join(names, ", "));
 }
 
@@ -18,7 +19,9 @@ template <class Entry>
 const std::string& name_of(const Entry& e) {
     return e.info.name;
 }
-const std::string& name_of(const CommandEntry& e) { return e.name; }
+const std::string& name_of(const CommandEntry& e) {
+    return e.name;
+}
 
 template <class Map, class Entry>
 void add_entry(Map& map, Entry entry, const std::string& kind, const std::string& origin) {

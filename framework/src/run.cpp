@@ -52,11 +52,14 @@ std::size_t Run::evaluate(const MatrixView& G, std::span<double> f) {
     if (f.size() < columns) throw Error("Run::evaluate: fitness buffer smaller than the batch");
     if (std::size_t(G.rows()) != dimension())
         throw Error("Run::evaluate: genotype matrix has the wrong number of rows");
-    const std::size_t count = std::size_t(std::min<std::uint64_t>(columns, remaining_evaluations()));
-    for (std::size_t j = count; j < columns; ++j) f[j] = std::numeric_limits<double>::infinity();
+    const std::size_t count =
+        std::size_t(std::min<std::uint64_t>(columns, remaining_evaluations()));
+    for (std::size_t j = count; j < columns; ++j)
+        f[j] = std::numeric_limits<double>::infinity();
     if (count == 0) return 0;
     if (options_.check_bounds)
-        for (std::size_t j = 0; j < count; ++j) check_in_bounds(column(G, Eigen::Index(j)));
+        for (std::size_t j = 0; j < count; ++j)
+            check_in_bounds(column(G, Eigen::Index(j)));
 
     // Scratch for decoded vectors grows to the largest batch seen, then is reused: no
     // allocation per evaluation or per generation.
@@ -95,7 +98,8 @@ double Run::elapsed_seconds() const {
 }
 
 void Run::notify_begin(const RunInfo& info) {
-    for (Observer* o : observers_) o->on_begin(info);
+    for (Observer* o : observers_)
+        o->on_begin(info);
 }
 
 void Run::record_progress() {

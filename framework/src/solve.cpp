@@ -12,8 +12,12 @@ RunResult solve(const AnyProblem& problem, const AnyEncoding& encoding,
     observers.insert(observers.begin(), &trace);
     const auto start = std::chrono::steady_clock::now();
     Run run(problem, encoding, termination, seed, observers, options);
-    RunInfo info{problem.name(), algorithm_label.empty() ? optimizer.name() : algorithm_label,
-                 encoding.name(), seed, encoding.genotype_dimension(), termination};
+    RunInfo info{problem.name(),
+                 algorithm_label.empty() ? optimizer.name() : algorithm_label,
+                 encoding.name(),
+                 seed,
+                 encoding.genotype_dimension(),
+                 termination};
     run.notify_begin(info);
     optimizer.optimize(run);
     run.should_stop();  // settles the stop reason when the optimizer ended on its own
@@ -31,7 +35,8 @@ RunResult solve(const AnyProblem& problem, const AnyEncoding& encoding,
     result.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.trace = trace.take();
-    for (Observer* o : observers) o->on_end(result);
+    for (Observer* o : observers)
+        o->on_end(result);
     return result;
 }
 

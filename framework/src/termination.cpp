@@ -16,13 +16,20 @@ std::string Termination::describe() const {
 
 std::string to_string(StopReason reason) {
     switch (reason) {
-        case StopReason::none: return "none";
-        case StopReason::evaluations: return "evaluations";
-        case StopReason::iterations: return "iterations";
-        case StopReason::target: return "target";
-        case StopReason::seconds: return "seconds";
-        case StopReason::observer: return "observer";
-        case StopReason::optimizer: return "optimizer";
+        case StopReason::none:
+            return "none";
+        case StopReason::evaluations:
+            return "evaluations";
+        case StopReason::iterations:
+            return "iterations";
+        case StopReason::target:
+            return "target";
+        case StopReason::seconds:
+            return "seconds";
+        case StopReason::observer:
+            return "observer";
+        case StopReason::optimizer:
+            return "optimizer";
     }
     return "unknown";
 }

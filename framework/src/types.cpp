@@ -7,8 +7,7 @@
 namespace starling {
 
 Bounds::Bounds(Vector lo, Vector hi) : lower(std::move(lo)), upper(std::move(hi)) {
-    if (lower.size() != upper.size())
-        throw Error("bounds: lower and upper have different sizes");
+    if (lower.size() != upper.size()) throw Error("bounds: lower and upper have different sizes");
     for (Eigen::Index i = 0; i < lower.size(); ++i)
         if (!(lower[i] <= upper[i]))
             throw Error("bounds: lower > upper at index " + std::to_string(i));

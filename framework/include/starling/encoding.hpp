@@ -41,11 +41,11 @@ concept HasEncode = requires(const E& e, std::span<const double> x, std::span<do
 };
 
 class AnyEncoding {
-public:
+  public:
     AnyEncoding() = default;
     template <Encoding E>
-        requires(!std::same_as<std::remove_cvref_t<E>, AnyEncoding>)
-    AnyEncoding(E encoding)  // NOLINT: implicit by design
+    requires(!std::same_as<std::remove_cvref_t<E>, AnyEncoding>)
+        AnyEncoding(E encoding)  // NOLINT: implicit by design
         : self_(std::make_unique<Model<E>>(std::move(encoding))) {}
     AnyEncoding(const AnyEncoding& other) : self_(other.self_ ? other.self_->clone() : nullptr) {}
     AnyEncoding(AnyEncoding&&) noexcept = default;
@@ -74,7 +74,7 @@ public:
         return model ? &model->value : nullptr;
     }
 
-private:
+  private:
     struct Concept {
         virtual ~Concept() = default;
         virtual std::unique_ptr<Concept> clone() const = 0;
@@ -99,7 +99,8 @@ private:
             value.decode(g, x);
         }
         void decode_batch(const MatrixView& G, MatrixOut X) const override {
-            for (Eigen::Index j = 0; j < G.cols(); ++j) value.decode(column(G, j), column(X, j));
+            for (Eigen::Index j = 0; j < G.cols(); ++j)
+                value.decode(column(G, j), column(X, j));
         }
         bool can_encode() const override { return HasEncode<E>; }
         void encode(std::span<const double> x, std::span<double> g) const override;
@@ -113,8 +114,10 @@ private:
 
 template <class E>
 void AnyEncoding::Model<E>::encode(std::span<const double> x, std::span<double> g) const {
-    if constexpr (HasEncode<E>) value.encode(x, g);
-    else throw_cannot_encode(value.name());
+    if constexpr (HasEncode<E>)
+        value.encode(x, g);
+    else
+        throw_cannot_encode(value.name());
 }
 
 }  // namespace starling

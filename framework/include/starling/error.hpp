@@ -7,7 +7,7 @@
 namespace starling {
 
 class Error : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -22,11 +22,11 @@ struct ConfigLocation {
 };
 
 class ConfigError : public Error {
-public:
+  public:
     ConfigError(const ConfigLocation& where, const std::string& message);
     const ConfigLocation& where() const { return where_; }
 
-private:
+  private:
     ConfigLocation where_;
 };
 

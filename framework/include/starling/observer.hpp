@@ -39,7 +39,7 @@ struct RunResult;
 enum class Verdict { proceed, stop };
 
 class Observer {
-public:
+  public:
     virtual ~Observer() = default;
     virtual void on_begin(const RunInfo&) {}
     virtual Verdict on_iteration(const Progress&) { return Verdict::proceed; }
@@ -48,7 +48,7 @@ public:
 
 // Records best-so-far at every iteration with the evaluation count at that point.
 class TraceRecorder final : public Observer {
-public:
+  public:
     Verdict on_iteration(const Progress& p) override {
         trace_.push_back({p.iteration, p.evaluations, p.best_fitness});
         return Verdict::proceed;
@@ -56,7 +56,7 @@ public:
     const std::vector<TracePoint>& trace() const { return trace_; }
     std::vector<TracePoint> take() { return std::move(trace_); }
 
-private:
+  private:
     std::vector<TracePoint> trace_;
 };
 

@@ -21,11 +21,11 @@ concept Optimizer = requires(const O& o, Run& run) {
 };
 
 class AnyOptimizer {
-public:
+  public:
     AnyOptimizer() = default;
     template <Optimizer O>
-        requires(!std::same_as<std::remove_cvref_t<O>, AnyOptimizer>)
-    AnyOptimizer(O optimizer)  // NOLINT: implicit by design
+    requires(!std::same_as<std::remove_cvref_t<O>, AnyOptimizer>)
+        AnyOptimizer(O optimizer)  // NOLINT: implicit by design
         : self_(std::make_shared<const Model<O>>(std::move(optimizer))) {}
 
     bool empty() const { return !self_; }
@@ -38,7 +38,7 @@ public:
         return model ? &model->value : nullptr;
     }
 
-private:
+  private:
     struct Concept {
         virtual ~Concept() = default;
         virtual std::string name() const = 0;

@@ -30,8 +30,8 @@ struct ParameterSpec {
     ParameterType type = ParameterType::real;
     // No default means the parameter is required.
     std::optional<ParameterValue> default_value;
-    std::optional<double> min;  // inclusive, for integer and real
-    std::optional<double> max;  // inclusive, for integer and real
+    std::optional<double> min;         // inclusive, for integer and real
+    std::optional<double> max;         // inclusive, for integer and real
     std::vector<std::string> choices;  // for choice
     std::string help;
 };
@@ -47,7 +47,8 @@ ParameterSpec text_parameter(std::string name, std::optional<std::string> defaul
                              std::string help);
 ParameterSpec choice_parameter(std::string name, std::string default_value,
                                std::vector<std::string> choices, std::string help);
-ParameterSpec real_list_parameter(std::string name, std::optional<std::vector<double>> default_value,
+ParameterSpec real_list_parameter(std::string name,
+                                  std::optional<std::vector<double>> default_value,
                                   std::string help);
 
 // What a component is: its registered name, one line on what it does, and its parameters.
@@ -61,21 +62,21 @@ struct ComponentInfo {
 
 // A complete, validated set of values: every parameter of the component has a value.
 class ParameterSet {
-public:
+  public:
     ParameterSet() = default;
 
     bool has(const std::string& name) const { return values_.count(name) != 0; }
     const ParameterValue& value(const std::string& name) const;
     bool boolean(const std::string& name) const;
     std::int64_t integer(const std::string& name) const;
-    double real(const std::string& name) const;  // an integer value is widened
+    double real(const std::string& name) const;              // an integer value is widened
     const std::string& text(const std::string& name) const;  // text and choice
     const std::vector<double>& real_list(const std::string& name) const;
 
     void set(const std::string& name, ParameterValue value) { values_[name] = std::move(value); }
     const std::map<std::string, ParameterValue>& values() const { return values_; }
 
-private:
+  private:
     std::map<std::string, ParameterValue> values_;
 };
 

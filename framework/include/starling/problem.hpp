@@ -65,11 +65,11 @@ inline double sanitize_fitness(double f) {
 }
 
 class AnyProblem {
-public:
+  public:
     AnyProblem() = default;
     template <Problem P>
-        requires(!std::same_as<std::remove_cvref_t<P>, AnyProblem>)
-    AnyProblem(P problem)  // NOLINT: implicit by design, like pagmo::problem
+    requires(!std::same_as<std::remove_cvref_t<P>, AnyProblem>)
+        AnyProblem(P problem)  // NOLINT: implicit by design, like pagmo::problem
         : self_(std::make_unique<Model<P>>(std::move(problem))) {}
 
     AnyProblem(const AnyProblem& other) : self_(other.self_ ? other.self_->clone() : nullptr) {}
@@ -84,7 +84,9 @@ public:
     std::string name() const { return self_->name(); }
     std::size_t dimension() const { return self_->dimension(); }
     const Bounds& bounds() const { return self_->bounds(); }
-    double evaluate(std::span<const double> x) const { return sanitize_fitness(self_->evaluate(x)); }
+    double evaluate(std::span<const double> x) const {
+        return sanitize_fitness(self_->evaluate(x));
+    }
     // Evaluates every column of X into out (out.size() == X.cols()). One virtual call per batch.
     void evaluate_batch(const MatrixView& X, std::span<double> out) const {
         self_->evaluate_batch(X, out);
@@ -104,7 +106,7 @@ public:
         return model ? &model->value : nullptr;
     }
 
-private:
+  private:
     struct Concept {
         virtual ~Concept() = default;
         virtual std::unique_ptr<Concept> clone() const = 0;
@@ -131,7 +133,8 @@ private:
         void evaluate_batch(const MatrixView& X, std::span<double> out) const override {
             if constexpr (HasBatchEvaluate<P>) {
                 value.evaluate_batch(X, out);
-                for (double& f : out) f = sanitize_fitness(f);
+                for (double& f : out)
+                    f = sanitize_fitness(f);
             } else {
                 // The loop is here, inside the concrete type, so evaluate() inlines.
                 for (Eigen::Index j = 0; j < X.cols(); ++j)
@@ -149,20 +152,28 @@ private:
             }
         }
         std::optional<ChainAnchor> anchor() const override {
-            if constexpr (HasAnchor<P>) return value.anchor();
-            else return std::nullopt;
+            if constexpr (HasAnchor<P>)
+                return value.anchor();
+            else
+                return std::nullopt;
         }
         std::optional<KnownOptimum> known_optimum() const override {
-            if constexpr (HasKnownOptimum<P>) return value.known_optimum();
-            else return std::nullopt;
+            if constexpr (HasKnownOptimum<P>)
+                return value.known_optimum();
+            else
+                return std::nullopt;
         }
         nlohmann::json describe_solution(std::span<const double> x) const override {
-            if constexpr (HasDescribeSolution<P>) return value.describe_solution(x);
-            else return nlohmann::json{{"x", std::vector<double>(x.begin(), x.end())}};
+            if constexpr (HasDescribeSolution<P>)
+                return value.describe_solution(x);
+            else
+                return nlohmann::json{{"x", std::vector<double>(x.begin(), x.end())}};
         }
         nlohmann::json metadata() const override {
-            if constexpr (HasMetadata<P>) return value.metadata();
-            else return nlohmann::json::object();
+            if constexpr (HasMetadata<P>)
+                return value.metadata();
+            else
+                return nlohmann::json::object();
         }
         P value;
     };

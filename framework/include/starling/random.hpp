@@ -14,7 +14,7 @@
 namespace starling {
 
 class Random {
-public:
+  public:
     explicit Random(std::uint64_t seed) : engine_(seed) {}
 
     std::uint64_t next_u64() { return engine_(); }
@@ -33,7 +33,7 @@ public:
     double cauchy(double location, double scale);
     bool bernoulli(double p) { return uniform() < p; }
 
-private:
+  private:
     std::mt19937_64 engine_;
 };
 

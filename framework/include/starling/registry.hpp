@@ -66,7 +66,7 @@ struct CommandEntry {
 };
 
 class Registry {
-public:
+  public:
     // Adding a name that is already registered throws starling::Error naming both origins.
     void add(AlgorithmEntry entry);
     void add(ProblemEntry entry);
@@ -94,7 +94,7 @@ public:
     void set_origin(std::string origin) { origin_ = std::move(origin); }
     const std::string& origin() const { return origin_; }
 
-private:
+  private:
     std::map<std::string, AlgorithmEntry> algorithms_;
     std::map<std::string, ProblemEntry> problems_;
     std::map<std::string, EncodingEntry> encodings_;

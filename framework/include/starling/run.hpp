@@ -27,7 +27,7 @@ struct RunOptions {
 };
 
 class Run {
-public:
+  public:
     Run(const AnyProblem& problem, const AnyEncoding& encoding, const Termination& termination,
         std::uint64_t seed, std::vector<Observer*> observers = {}, RunOptions options = {});
 
@@ -63,7 +63,7 @@ public:
     const AnyEncoding& encoding() const { return *encoding_; }
     void notify_begin(const RunInfo& info);
 
-private:
+  private:
     void record_progress();
     void check_in_bounds(std::span<const double> g) const;
 

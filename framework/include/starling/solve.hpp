@@ -14,9 +14,9 @@ namespace starling {
 struct RunResult {
     double best_fitness = 0.0;
     Vector best_genotype;
-    Vector best_decision;      // the best genotype decoded
-    Evaluation evaluation;     // its terms and feasibility
-    nlohmann::json solution;   // the problem's own description of it (waypoints for a path)
+    Vector best_decision;     // the best genotype decoded
+    Evaluation evaluation;    // its terms and feasibility
+    nlohmann::json solution;  // the problem's own description of it (waypoints for a path)
     std::uint64_t evaluations = 0;
     std::uint64_t iterations = 0;
     StopReason stop_reason = StopReason::none;

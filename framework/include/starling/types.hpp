@@ -27,7 +27,9 @@ inline std::span<double> column(MatrixOut& m, Eigen::Index j) {
 inline std::span<const double> as_span(const Vector& v) {
     return {v.data(), static_cast<std::size_t>(v.size())};
 }
-inline std::span<double> as_span(Vector& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
+inline std::span<double> as_span(Vector& v) {
+    return {v.data(), static_cast<std::size_t>(v.size())};
+}
 
 // An axis-aligned box [lower, upper] in some space (decision or genotype).
 struct Bounds {

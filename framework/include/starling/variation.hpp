@@ -21,7 +21,7 @@ struct VariationContext {
 };
 
 class VariationOperator {
-public:
+  public:
     virtual ~VariationOperator() = default;
     virtual std::string name() const = 0;
     // Changes `genotype` in place; the result must lie inside context.genotype_bounds.

@@ -18,8 +18,7 @@ Hyperspherical::Hyperspherical(const EncodingContext& context, const Options& op
     if (d == 0) throw Error("hyperspherical: the problem has no variables");
     centre_ = options.centre.value_or((decision_.lower + decision_.upper) / 2.0);
     if (centre_.size() != d) throw Error("hyperspherical: centre has the wrong dimension");
-    const double radius =
-        options.radius.value_or(0.5 * (decision_.upper - decision_.lower).norm());
+    const double radius = options.radius.value_or(0.5 * (decision_.upper - decision_.lower).norm());
     if (!(radius > 0.0)) throw Error("hyperspherical: the radius must be positive");
     Vector lo(d), hi(d);
     if (d == 1) {
@@ -63,7 +62,8 @@ void Hyperspherical::encode(std::span<const double> x, std::span<double> g) cons
         return;
     }
     Vector v(static_cast<Eigen::Index>(d));
-    for (std::size_t i = 0; i < d; ++i) v[Eigen::Index(i)] = x[i] - centre_[Eigen::Index(i)];
+    for (std::size_t i = 0; i < d; ++i)
+        v[Eigen::Index(i)] = x[i] - centre_[Eigen::Index(i)];
     g[0] = v.norm();
     // theta_i = atan2(|v_{i+1..D}|, v_i) for i < D-1; the last angle is atan2(v_D, v_{D-1}).
     for (std::size_t i = 0; i + 2 < d; ++i) {

@@ -116,8 +116,10 @@ void SphericalChain::encode(std::span<const double> x, std::span<double> g) cons
         const double r = step.norm();
         double phi = reference ? std::atan2(step[0], step[1]) : std::atan2(step[1], step[0]);
         // Pick the turn of the azimuth nearest the range's centre.
-        while (phi - phi0_ > pi) phi -= 2 * pi;
-        while (phi - phi0_ < -pi) phi += 2 * pi;
+        while (phi - phi0_ > pi)
+            phi -= 2 * pi;
+        while (phi - phi0_ < -pi)
+            phi += 2 * pi;
         g[std::size_t(base)] = r;
         if (k_ == 3) g[std::size_t(base) + 1] = std::atan2(step[2], horizontal);
         g[std::size_t(base + K - 1)] = phi;

@@ -6,7 +6,7 @@
 namespace starling::encodings {
 
 class Cartesian {
-public:
+  public:
     explicit Cartesian(const EncodingContext& context);
 
     std::string name() const { return "cartesian"; }
@@ -19,7 +19,7 @@ public:
     void decode(std::span<const double> g, std::span<double> x) const;
     void encode(std::span<const double> x, std::span<double> g) const;
 
-private:
+  private:
     Bounds bounds_;
 };
 

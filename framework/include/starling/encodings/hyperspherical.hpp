@@ -18,7 +18,7 @@
 namespace starling::encodings {
 
 class Hyperspherical {
-public:
+  public:
     struct Options {
         std::optional<Vector> centre;
         std::optional<double> radius;
@@ -36,7 +36,7 @@ public:
     void decode(std::span<const double> g, std::span<double> x) const;
     void encode(std::span<const double> x, std::span<double> g) const;
 
-private:
+  private:
     Bounds decision_;
     Bounds genotype_;
     Vector centre_;

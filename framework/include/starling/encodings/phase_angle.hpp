@@ -9,7 +9,7 @@
 namespace starling::encodings {
 
 class PhaseAngle {
-public:
+  public:
     explicit PhaseAngle(const EncodingContext& context);
 
     std::string name() const { return "phase-angle"; }
@@ -22,7 +22,7 @@ public:
     // theta = asin((2x - hi - lo) / (hi - lo)); x is clamped into the box first.
     void encode(std::span<const double> x, std::span<double> g) const;
 
-private:
+  private:
     Bounds decision_;
     Bounds genotype_;
 };

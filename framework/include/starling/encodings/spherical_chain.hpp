@@ -30,7 +30,7 @@
 namespace starling::encodings {
 
 class SphericalChain {
-public:
+  public:
     enum class Convention { standard, reference };
     struct Options {
         std::size_t point_dimension = 0;  // 0: the anchor's, else 3 (or 2 when D % 3 != 0)
@@ -58,7 +58,7 @@ public:
     // are clamped into it, so encode(decode(g)) == g only when no clamping happened).
     void encode(std::span<const double> x, std::span<double> g) const;
 
-private:
+  private:
     Bounds decision_;
     Bounds genotype_;
     Vector origin_;

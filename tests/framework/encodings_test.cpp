@@ -1,0 +1,194 @@
+#include "starling/encodings/cartesian.hpp"
+#include "starling/encodings/hyperspherical.hpp"
+#include "starling/encodings/phase_angle.hpp"
+#include "starling/encodings/spherical_chain.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+using namespace starling;
+using namespace starling::encodings;
+
+namespace {
+constexpr double pi = std::numbers::pi;
+
+Vector vec(std::initializer_list<double> v) {
+    Vector out(static_cast<Eigen::Index>(v.size()));
+    Eigen::Index i = 0;
+    for (double x : v)
+        out[i++] = x;
+    return out;
+}
+
+std::vector<double> decode(const auto& encoding, std::vector<double> g) {
+    std::vector<double> x(encoding.decision_dimension());
+    encoding.decode(g, x);
+    return x;
+}
+}  // namespace
+
+TEST_CASE("cartesian is the identity on the problem's box", "[encodings]") {
+    Cartesian c(EncodingContext{Bounds(vec({-1, 0}), vec({1, 10})), std::nullopt});
+    CHECK(c.genotype_bounds().lower == vec({-1, 0}));
+    CHECK(c.genotype_bounds().upper == vec({1, 10}));
+    CHECK(decode(c, {0.5, 7}) == std::vector<double>{0.5, 7});
+}
+
+TEST_CASE("phase-angle maps [-pi/2, pi/2] onto the box (paper eq. 17)", "[encodings]") {
+    PhaseAngle p(EncodingContext{Bounds(vec({2, -4}), vec({6, 4})), std::nullopt});
+    CHECK(p.genotype_bounds().lower == vec({-pi / 2, -pi / 2}));
+    CHECK(p.genotype_bounds().upper == vec({pi / 2, pi / 2}));
+    // theta = 0 -> the middle; +-pi/2 -> the ends; pi/6 -> lo + (hi-lo)(1 + 1/2)/2.
+    auto x = decode(p, {0.0, pi / 2});
+    CHECK(x[0] == Approx(4.0));
+    CHECK(x[1] == Approx(4.0));
+    x = decode(p, {-pi / 2, pi / 6});
+    CHECK(x[0] == Approx(2.0));
+    CHECK(x[1] == Approx(-4 + 8 * 0.75));
+    std::vector<double> g(2);
+    p.encode(std::vector<double>{5.0, -1.0}, g);
+    CHECK(decode(p, g)[0] == Approx(5.0));
+    CHECK(decode(p, g)[1] == Approx(-1.0));
+}
+
+TEST_CASE("spherical-chain builds the paper's box from the anchor", "[encodings][spherical]") {
+    // Start (0,0,0), goal (30,40,0): |goal-start| = 50; N = 2 points -> r_max = 2*50/2 = 50.
+    const Bounds box(vec({-100, -100, 0, -100, -100, 0}), vec({100, 100, 50, 100, 100, 50}));
+    ChainAnchor anchor{vec({0, 0, 0}), vec({30, 40, 0}), 3, ""};
+    SphericalChain chain(EncodingContext{box, anchor}, {});
+    const double phi0 = std::atan2(40.0, 30.0);
+    CHECK(chain.points() == 2);
+    CHECK(chain.azimuth_centre() == Approx(phi0));
+    const Bounds& g = chain.genotype_bounds();
+    CHECK(g.lower == vec({0, -pi / 4, phi0 - pi / 4, 0, -pi / 4, phi0 - pi / 4}));
+    CHECK(g.upper[0] == Approx(50.0));
+    CHECK(g.upper[1] == Approx(pi / 4));
+    CHECK(g.upper[2] == Approx(phi0 + pi / 4));
+}
+
+TEST_CASE("spherical-chain decodes steps from the previous point", "[encodings][spherical]") {
+    const Bounds box(vec({-100, -100, 0, -100, -100, 0}), vec({100, 100, 50, 100, 100, 50}));
+    ChainAnchor anchor{vec({0, 0, 10}), vec({30, 40, 10}), 3, ""};
+    const double phi0 = std::atan2(40.0, 30.0);
+
+    SECTION("standard convention: azimuth from +x, the bearing points at the goal") {
+        SphericalChain chain(EncodingContext{box, anchor}, {});
+        // Step 1: r = 25 towards the goal, flat -> (15, 20, 10).
+        // Step 2: r = 10, elevation 30 degrees, azimuth 90 degrees (+y), as hand-computed:
+        //   dx = 10 cos30 cos90 = 0, dy = 10 cos30 sin90 = 8.660254, dz = 10 sin30 = 5.
+        const auto x = decode(chain, {25, 0, phi0, 10, pi / 6, pi / 2});
+        CHECK(x[0] == Approx(15));
+        CHECK(x[1] == Approx(20));
+        CHECK(x[2] == Approx(10));
+        CHECK(x[3] == Approx(15).margin(1e-12));
+        CHECK(x[4] == Approx(20 + 8.660254037844386));
+        CHECK(x[5] == Approx(15));
+    }
+    SECTION("reference convention: azimuth from +y (the public code)") {
+        SphericalChain::Options o;
+        o.convention = SphericalChain::Convention::reference;
+        SphericalChain chain(EncodingContext{box, anchor}, o);
+        // x takes sin(phi), y takes cos(phi): r = 25 at phi0 -> (25*0.8, 25*0.6) = (20, 15).
+        const auto x = decode(chain, {25, 0, phi0, 0, 0, phi0});
+        CHECK(x[0] == Approx(20));
+        CHECK(x[1] == Approx(15));
+        CHECK(x[3] == Approx(20));  // r = 0 repeats the point
+        CHECK(x[4] == Approx(15));
+    }
+    SECTION("the problem can ask for its convention through the anchor") {
+        // register.cpp maps convention=auto to the anchor's; here we check the option itself.
+        SphericalChain::Options o;
+        o.convention = SphericalChain::Convention::reference;
+        SphericalChain chain(EncodingContext{box, anchor}, o);
+        CHECK(chain.repair().find("clamp-chain") != std::string::npos);
+    }
+}
+
+TEST_CASE("spherical-chain clamps each point and builds the next from the clamped one",
+          "[encodings][spherical]") {
+    // x is limited to [0, 12]: the first step wants x = 20, is clamped to 12, and the second
+    // step (+5 along x) starts from 12, not from 20.
+    const Bounds box(vec({0, 0, 0, 0, 0, 0}), vec({12, 100, 100, 12, 100, 100}));
+    ChainAnchor anchor{vec({0, 0, 50}), vec({20, 0, 50}), 3, ""};
+    SphericalChain chain(EncodingContext{box, anchor}, {});
+    const auto x = decode(chain, {20, 0, 0, 5, 0, pi / 2});
+    CHECK(x[0] == 12.0);
+    CHECK(x[3] == Approx(12.0));
+    CHECK(x[4] == Approx(5.0));
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        CHECK(x[i] >= box.lower[Eigen::Index(i)]);
+        CHECK(x[i] <= box.upper[Eigen::Index(i)]);
+    }
+}
+
+TEST_CASE("spherical-chain on a benchmark box: free chains of 2-D or 3-D points",
+          "[encodings][spherical]") {
+    const Bounds box = Bounds::uniform(6, -5, 5);
+    SphericalChain two(EncodingContext{box, std::nullopt}, {.point_dimension = 2});
+    CHECK(two.points() == 3);
+    CHECK(two.origin() == vec({0, 0}));
+    CHECK(two.genotype_bounds().upper[0] == Approx(0.5 * std::sqrt(200.0)));
+    CHECK(two.genotype_bounds().lower[1] == Approx(-pi));
+    // (r, phi) = (2, 0), (1, pi/2), (3, pi): (2,0) -> (2,1) -> (-1,1).
+    const auto x = decode(two, {2, 0, 1, pi / 2, 3, pi});
+    CHECK(x[0] == Approx(2));
+    CHECK(x[1] == Approx(0).margin(1e-12));
+    CHECK(x[2] == Approx(2));
+    CHECK(x[3] == Approx(1));
+    CHECK(x[4] == Approx(-1));
+    CHECK(x[5] == Approx(1));
+    SphericalChain three(EncodingContext{box, std::nullopt}, {});
+    CHECK(three.points() == 2);
+    CHECK(three.point_dimension() == 3);
+    CHECK_THROWS_WITH(SphericalChain(EncodingContext{Bounds::uniform(7, -1, 1), std::nullopt},
+                                     {.point_dimension = 3}),
+                      Catch::Contains("not a multiple"));
+}
+
+TEST_CASE("spherical-chain encode inverts decode inside the box", "[encodings][spherical]") {
+    const Bounds box(vec({-100, -100, 0, -100, -100, 0, -100, -100, 0}),
+                     vec({100, 100, 50, 100, 100, 50, 100, 100, 50}));
+    ChainAnchor anchor{vec({0, 0, 10}), vec({60, 60, 10}), 3, ""};
+    for (auto convention :
+         {SphericalChain::Convention::standard, SphericalChain::Convention::reference}) {
+        SphericalChain chain(EncodingContext{box, anchor}, {.convention = convention});
+        const std::vector<double> g{10, 0.1,  chain.azimuth_centre() + 0.2,
+                                    20, -0.3, chain.azimuth_centre() - 0.5,
+                                    5,  0.5,  chain.azimuth_centre()};
+        const auto x = decode(chain, g);
+        std::vector<double> back(g.size());
+        chain.encode(x, back);
+        for (std::size_t i = 0; i < g.size(); ++i)
+            CHECK(back[i] == Approx(g[i]).margin(1e-12));
+    }
+}
+
+TEST_CASE("hyperspherical decodes about the centre and round-trips", "[encodings]") {
+    const Bounds box = Bounds::uniform(3, -10, 10);
+    Hyperspherical h(EncodingContext{box, std::nullopt}, {});
+    CHECK(h.genotype_bounds().upper[0] == Approx(0.5 * std::sqrt(3 * 400.0)));
+    CHECK(h.genotype_bounds().upper[1] == Approx(pi));
+    CHECK(h.genotype_bounds().lower[2] == Approx(-pi));
+    // r = 2, theta1 = pi/2, theta2 = pi/2: x = (2 cos90, 2 sin90 cos90, 2 sin90 sin90) = (0,0,2).
+    auto x = decode(h, {2, pi / 2, pi / 2});
+    CHECK(x[0] == Approx(0).margin(1e-12));
+    CHECK(x[1] == Approx(0).margin(1e-12));
+    CHECK(x[2] == Approx(2));
+    // Beyond the box: clamped.
+    x = decode(h, {17, 0, 0});
+    CHECK(x[0] == 10.0);
+    const std::vector<double> point{3, -4, 5};
+    std::vector<double> g(3);
+    h.encode(point, g);
+    x = decode(h, g);
+    for (int i = 0; i < 3; ++i)
+        CHECK(x[std::size_t(i)] == Approx(point[std::size_t(i)]));
+    Hyperspherical shifted(EncodingContext{box, std::nullopt},
+                           {.centre = vec({1, 1, 1}), .radius = 2.0});
+    x = decode(shifted, {1, 0, 0});
+    CHECK(x[0] == Approx(2));
+    CHECK(x[1] == Approx(1));
+}

@@ -1,0 +1,83 @@
+#include "starling/random.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+using namespace starling;
+
+TEST_CASE("mt19937_64 stream is the standard's", "[random]") {
+    // The C++ standard fixes the 10000th output of a default-seeded mt19937_64
+    // ([rand.predef]): 9981545732273789042. Our Random(5489) is that engine.
+    Random r(5489);
+    std::uint64_t v = 0;
+    for (int i = 0; i < 10000; ++i)
+        v = r.next_u64();
+    CHECK(v == 9981545732273789042ULL);
+}
+
+TEST_CASE("uniform draws stay in their interval and are not constant", "[random]") {
+    Random r(1);
+    double lo = 1, hi = 0, sum = 0;
+    for (int i = 0; i < 100000; ++i) {
+        const double u = r.uniform();
+        REQUIRE(u >= 0.0);
+        REQUIRE(u < 1.0);
+        lo = std::min(lo, u);
+        hi = std::max(hi, u);
+        sum += u;
+    }
+    CHECK(lo < 0.001);
+    CHECK(hi > 0.999);
+    CHECK(sum / 100000 == Approx(0.5).margin(0.01));
+    for (int i = 0; i < 1000; ++i) {
+        const auto k = r.below(7);
+        REQUIRE(k < 7);
+    }
+}
+
+TEST_CASE("normal draws have mean 0 and variance 1", "[random]") {
+    Random r(2);
+    double sum = 0, sq = 0;
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+        const double z = r.normal();
+        REQUIRE(std::isfinite(z));
+        sum += z;
+        sq += z * z;
+    }
+    CHECK(sum / n == Approx(0.0).margin(0.01));
+    CHECK(sq / n == Approx(1.0).margin(0.02));
+}
+
+TEST_CASE("the same seed gives the same stream, another seed another", "[random]") {
+    Random a(42), b(42), c(43);
+    for (int i = 0; i < 100; ++i) {
+        const double x = a.uniform();
+        CHECK(x == b.uniform());
+        (void)c;
+    }
+    Random d(42);
+    bool differs = false;
+    for (int i = 0; i < 10; ++i)
+        differs |= d.next_u64() != c.next_u64();
+    CHECK(differs);
+}
+
+TEST_CASE("hashes and seed derivation are fixed across platforms", "[random][seed]") {
+    // FNV-1a 64 test vectors from the algorithm's published table.
+    CHECK(fnv1a64("") == 0xcbf29ce484222325ULL);
+    CHECK(fnv1a64("a") == 0xaf63dc4c8601ec8cULL);
+    CHECK(fnv1a64("foobar") == 0x85944171f73967e8ULL);
+    // SplitMix64 from state 0: the first output of Vigna's reference generator.
+    CHECK(splitmix64(0) == 0xe220a8397b1dcdafULL);
+    // derive_seed is a documented composition of the two; these values were computed once with
+    // an independent Python implementation of the formula in random.hpp.
+    CHECK(derive_seed(1, "sphere", "spso", 0) == 5878074873700909072ULL);
+    CHECK(derive_seed(1, "sphere", "spso", 1) == 6641613932080795705ULL);
+    CHECK(derive_seed(2026, "christmas-1", "pso", 9) == 7231969992349275849ULL);
+    CHECK(derive_seed(1, "sphere", "spso", 0) != derive_seed(1, "sphere", "spso", 1));
+    CHECK(derive_seed(1, "sphere", "spso", 0) != derive_seed(1, "sphere", "pso", 0));
+    CHECK(derive_seed(1, "sphere", "spso", 0) != derive_seed(2, "sphere", "spso", 0));
+}
