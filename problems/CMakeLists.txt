@@ -1,5 +1,8 @@
 # problems: benchmark functions. Each knows only framework/.
 add_library(starling_problems
+  src/functions.cpp
+  src/shift_rotation.cpp
+  src/benchmark.cpp
   src/register.cpp
 )
 add_library(starling::problems ALIAS starling_problems)
