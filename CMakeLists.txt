@@ -51,3 +51,41 @@ endif()
 if(STARLING_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# --- installation: headers, libraries, the executable, built-in plugins, a CMake package ---
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(STARLING_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/starling/plugins)
+set(STARLING_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/starling)
+
+install(DIRECTORY framework/include/ algorithms/include/ problems/include/
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/framework/include/starling/version_config.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/starling)
+install(TARGETS starling_framework starling_algorithms starling_problems starling_warnings
+        EXPORT starlingTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS starling RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY DESTINATION ${STARLING_PLUGIN_INSTALL_DIR})
+get_property(_builtin_plugins GLOBAL PROPERTY STARLING_BUILTIN_PLUGIN_TARGETS)
+if(_builtin_plugins)
+  install(TARGETS ${_builtin_plugins} LIBRARY DESTINATION ${STARLING_PLUGIN_INSTALL_DIR})
+endif()
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/starling/configs)
+if(EXISTS ${PROJECT_SOURCE_DIR}/tools/report)
+  install(DIRECTORY tools/report/ DESTINATION ${CMAKE_INSTALL_DATADIR}/starling/report
+          PATTERN "__pycache__" EXCLUDE)
+endif()
+install(EXPORT starlingTargets NAMESPACE starling:: DESTINATION ${STARLING_CMAKE_INSTALL_DIR})
+configure_package_config_file(cmake/starlingConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/starlingConfig.cmake
+  INSTALL_DESTINATION ${STARLING_CMAKE_INSTALL_DIR}
+  PATH_VARS CMAKE_INSTALL_BINDIR STARLING_PLUGIN_INSTALL_DIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/starlingConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/starlingConfig.cmake
+              ${PROJECT_BINARY_DIR}/starlingConfigVersion.cmake
+              cmake/StarlingPlugins.cmake
+        DESTINATION ${STARLING_CMAKE_INSTALL_DIR})

@@ -1,8 +1,11 @@
 # framework: concepts, run machinery, registry, configuration, encodings. Knows no algorithm,
 # problem or plugin.
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+configure_file(src/version_config.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/include/starling/version_config.hpp @ONLY)
 
-add_library(starling_framework
+# Shared, so that the executable and every plugin it loads use one framework.
+add_library(starling_framework SHARED
   src/types.cpp
   src/error.cpp
   src/random.cpp
@@ -12,8 +15,14 @@ add_library(starling_framework
   src/encoding.cpp
   src/run.cpp
   src/solve.cpp
+  src/plugin_loader.cpp
   src/experiment.cpp
   src/runner.cpp
+  src/progress.cpp
+  src/results.cpp
+  src/statistics.cpp
+  src/analysis.cpp
+  src/tables.cpp
   src/encodings/cartesian.cpp
   src/encodings/phase_angle.cpp
   src/encodings/spherical_chain.cpp
@@ -24,8 +33,15 @@ add_library(starling_framework
 add_library(starling::framework ALIAS starling_framework)
 target_include_directories(starling_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(starling_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt yaml-cpp Threads::Threads
-  PRIVATE starling_warnings)
+  PRIVATE starling_warnings ${CMAKE_DL_LIBS})
+set_target_properties(starling_framework PROPERTIES
+  EXPORT_NAME framework
+  OUTPUT_NAME starling_framework
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_features(starling_framework PUBLIC cxx_std_20)

@@ -28,7 +28,9 @@ endfunction()
 
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  get_filename_component(area ${dir} NAME)
+  # The tests of a plugin that is not built (STARLING_DISABLED_PLUGINS) are not built either.
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT area IN_LIST STARLING_DISABLED_PLUGINS)
     add_subdirectory(${dir})
   endif()
 endforeach()

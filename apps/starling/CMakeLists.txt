@@ -1,5 +1,6 @@
-# The `starling` executable: finds every component through the registry.
-starling_write_builtin_plugins(${CMAKE_CURRENT_BINARY_DIR}/builtin_plugins.cpp)
+# The `starling` executable: finds every component through the registry. Built-in plugins are
+# not linked: the executable loads them at start-up from ../lib/starling/plugins, exactly as it
+# loads a third party's.
 get_property(builtin_plugin_targets GLOBAL PROPERTY STARLING_BUILTIN_PLUGIN_TARGETS)
 
 add_executable(starling
@@ -9,11 +10,14 @@ add_executable(starling
   command_run.cpp
   command_stats.cpp
   command_report.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/builtin_plugins.cpp
 )
 target_link_libraries(starling PRIVATE
   starling::framework starling::algorithms starling::problems
-  ${builtin_plugin_targets}
   Boost::program_options starling_warnings)
 target_include_directories(starling PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-set_target_properties(starling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_compile_definitions(starling PRIVATE STARLING_REPORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tools/report")
+set_target_properties(starling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
+                                          INSTALL_RPATH "$ORIGIN/../lib")
+if(builtin_plugin_targets)
+  add_dependencies(starling ${builtin_plugin_targets})
+endif()

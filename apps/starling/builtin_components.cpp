@@ -11,7 +11,6 @@ void register_builtin_components(Registry& registry) {
     encodings::register_components(registry);
     algorithms::register_components(registry);
     problems::register_components(registry);
-    register_builtin_plugins(registry);
 }
 
 }  // namespace starling::cli

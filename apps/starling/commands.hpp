@@ -8,11 +8,10 @@
 
 namespace starling::cli {
 
-// Adds every built-in component (framework encodings, algorithms/, problems/ and the built-in
-// plugins) to the registry, each through its register_components function.
+// Adds the components compiled into the executable (framework encodings, algorithms/,
+// problems/) to the registry, each through its register_components function. Plugins, the
+// built-in ones included, are loaded at run time (see main.cpp).
 void register_builtin_components(Registry& registry);
-// Generated from the plugins' starling_builtin_plugin() declarations.
-void register_builtin_plugins(Registry& registry);
 
 int command_list(const std::vector<std::string>& args, const Registry& registry);
 int command_run(const std::vector<std::string>& args, const Registry& registry);

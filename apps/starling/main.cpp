@@ -3,19 +3,66 @@
 #include "commands.hpp"
 
 #include "starling/error.hpp"
+#include "starling/plugin_loader.hpp"
 #include "starling/version.hpp"
 
 #include <fmt/format.h>
 #include <boost/program_options/errors.hpp>
 
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 namespace {
 
+// A plugin that fails to load is reported and skipped: `list` and `--help` keep working, and a
+// command that needs one of its components fails with an unknown-name error after this one.
+bool try_load(const std::filesystem::path& file, starling::Registry& registry) {
+    try {
+        starling::load_plugin(file, registry);
+        return true;
+    } catch (const std::exception& e) {
+        std::cerr << "starling: " << e.what() << "\n";
+        return false;
+    }
+}
+
+// Plugins come from, in order: the built-in plugin directory next to the executable, the
+// directories of STARLING_PLUGIN_PATH, every --plugin PATH given before the command, and the
+// `plugins:` list of any YAML file named on the command line (an experiment or a scenario).
+// Returns false when an explicitly requested plugin could not be loaded.
+bool load_plugins(std::vector<std::string>& args, starling::Registry& registry) {
+    bool all_loaded = true;
+    for (const auto& file : starling::plugin_files_in(starling::builtin_plugin_directory()))
+        all_loaded &= try_load(file, registry);
+    for (const auto& dir : starling::plugin_path_from_environment())
+        for (const auto& file : starling::plugin_files_in(dir))
+            all_loaded &= try_load(file, registry);
+    while (args.size() >= 2 && (args[0] == "--plugin" || args[0] == "-p")) {
+        all_loaded &= try_load(args[1], registry);
+        args.erase(args.begin(), args.begin() + 2);
+    }
+    for (const auto& arg : args) {
+        const std::filesystem::path file = arg;
+        if ((file.extension() == ".yaml" || file.extension() == ".yml") &&
+            std::filesystem::is_regular_file(file)) {
+            try {
+                for (const auto& plugin : starling::plugins_listed_in(file))
+                    all_loaded &= try_load(plugin, registry);
+            } catch (const std::exception& e) {
+                std::cerr << "starling: " << e.what() << "\n";
+                all_loaded = false;
+            }
+        }
+    }
+    return all_loaded;
+}
+
 void print_usage(const starling::Registry& registry) {
     fmt::print(
         "starling {}: metaheuristic optimisation and UAV path planning\n\n"
-        "usage: starling COMMAND [options]   (starling COMMAND --help for each)\n\n"
+        "usage: starling [--plugin LIB.so]... COMMAND [options]   (starling COMMAND --help for "
+        "each)\n\n"
         "commands:\n"
         "  list        list algorithms, problems and encodings with their parameters\n"
         "  run         run an experiment (problems x algorithms x runs) from YAML\n"
@@ -24,7 +71,10 @@ void print_usage(const starling::Registry& registry) {
         starling::version());
     for (const auto& [name, command] : registry.commands())
         fmt::print("  {:<11} {}\n", name, command.summary);
-    fmt::print("\nDocumentation: README.md and docs/ in the source tree.\n");
+    fmt::print(
+        "\nplugins: --plugin LIB.so (repeatable, before the command), the directories in\n"
+        "STARLING_PLUGIN_PATH (colon-separated), or a `plugins:` list in the YAML file given.\n"
+        "\nDocumentation: README.md and docs/ in the source tree.\n");
 }
 
 }  // namespace
@@ -38,6 +88,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::vector<std::string> args(argv + 1, argv + argc);
+    const bool plugins_loaded = load_plugins(args, registry);
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
         print_usage(registry);
         return args.empty() ? 2 : 0;
@@ -50,6 +101,12 @@ int main(int argc, char** argv) {
     args.erase(args.begin());
     try {
         if (command == "list") return starling::cli::command_list(args, registry);
+        const bool wants_help = std::find(args.begin(), args.end(), "--help") != args.end() ||
+                                std::find(args.begin(), args.end(), "-h") != args.end();
+        if (!plugins_loaded && !wants_help) {
+            std::cerr << "starling " << command << ": a plugin failed to load (see above)\n";
+            return 1;
+        }
         if (command == "run") return starling::cli::command_run(args, registry);
         if (command == "stats") return starling::cli::command_stats(args, registry);
         if (command == "report") return starling::cli::command_report(args, registry);

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,11 @@ class Registry {
     const std::map<std::string, OperatorEntry>& operators() const { return operators_; }
     const std::map<std::string, CommandEntry>& commands() const { return commands_; }
 
+    // The plugin files whose components this registry holds.
+    bool has_plugin(const std::string& file) const { return plugins_.count(file) != 0; }
+    void add_plugin(const std::string& file) { plugins_.insert(file); }
+    const std::set<std::string>& plugins() const { return plugins_; }
+
     // Where entries added from now on come from ("built-in", or a plugin's path).
     void set_origin(std::string origin) { origin_ = std::move(origin); }
     const std::string& origin() const { return origin_; }
@@ -100,6 +106,7 @@ class Registry {
     std::map<std::string, EncodingEntry> encodings_;
     std::map<std::string, OperatorEntry> operators_;
     std::map<std::string, CommandEntry> commands_;
+    std::set<std::string> plugins_;
     std::string origin_ = "built-in";
 };
 

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs starling into a temporary prefix, moves the prefix (the package must be
+# relocatable), builds examples/plugin-template and examples/grey-wolf out of tree against it
+# and runs their tests; then checks the three ways of naming a plugin.
+#   install_and_build_examples.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -euo pipefail
+build="$1"; source="$2"; work="$3"
+rm -rf "$work"; mkdir -p "$work"
+
+cmake --install "$build" --prefix "$work/prefix-first" >/dev/null
+mv "$work/prefix-first" "$work/prefix"   # relocated after installation
+prefix="$work/prefix"
+starling="$prefix/bin/starling"
+
+for example in plugin-template grey-wolf; do
+  echo "== $example =="
+  cmake -S "$source/examples/$example" -B "$work/$example" -G Ninja \
+        -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+  cmake --build "$work/$example"
+  ctest --test-dir "$work/$example" --output-on-failure
+done
+
+echo "== STARLING_PLUGIN_PATH =="
+STARLING_PLUGIN_PATH="$work/grey-wolf" "$starling" list algorithms | grep -q '^  gwo '
+
+echo "== plugins: in an experiment file =="
+cat > "$work/with-plugin.yaml" <<YAML
+plugins: [grey-wolf/libgrey_wolf.so]
+runs: 2
+termination: {evaluations: 2000}
+problems: [{name: sphere, dimension: 4}]
+algorithms: [{name: gwo, population: 20}, {name: spso, population: 20}]
+YAML
+"$starling" run "$work/with-plugin.yaml" --threads 1 --out "$work/with-plugin-results" | grep -q gwo
+
+echo "== a broken plugin is an error naming the file, and list still works =="
+if "$starling" --plugin "$work/nonexistent.so" run "$work/with-plugin.yaml" 2>"$work/err.txt"; then
+  echo "expected a failure"; exit 1
+fi
+grep -q "nonexistent.so" "$work/err.txt"
+"$starling" --plugin "$work/nonexistent.so" list algorithms 2>/dev/null | grep -q spso
+echo "all plugin checks passed"
