@@ -1,0 +1,32 @@
+# path_planning: UAV path planning on real terrain (the paper's problem). A plugin in the full
+# sense: its own library, registered through the registry like a third party's, with GDAL for
+# the terrain. Nothing in framework/ knows it.
+find_package(GDAL REQUIRED)
+
+add_library(starling_path_planning
+  src/georeference.cpp
+  src/terrain.cpp
+  src/dem_loader.cpp
+  src/builtin_terrain.cpp
+  src/terrain_cache.cpp
+  src/scenario.cpp
+  src/path_model.cpp
+  src/reference_cost.cpp
+  src/safe_cost.cpp
+  src/uav_path_problem.cpp
+  src/path_operators.cpp
+  src/genotype_table.cpp
+  src/command_plan.cpp
+  src/command_evaluate.cpp
+  src/register.cpp
+)
+add_library(starling::path_planning ALIAS starling_path_planning)
+target_include_directories(starling_path_planning PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(starling_path_planning
+  PUBLIC starling::framework
+  PRIVATE GDAL::GDAL Boost::program_options starling_warnings)
+
+starling_builtin_plugin(TARGET starling_path_planning
+                        REGISTER starling::path_planning::register_components)

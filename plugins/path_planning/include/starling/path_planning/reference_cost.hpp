@@ -1,0 +1,53 @@
+#pragma once
+// The public MATLAB code's cost (MyCost.m with DistP2S.m), reproduced to the last bit that
+// matters: pixel units for x and y, metres for heights, ground from the nearest pixel
+// H(round(y), round(x)) in float32 with the altitude sum in float32, weights 5 1 10 1, drone
+// size 1 and danger distance 10 (pixels), 45 degree turning and climbing thresholds, and its
+// rules for zero-length segments. docs/cost-model.md lists every detail.
+//
+// Speed: no allocation per evaluation (scratch is mutable, so one object serves one thread),
+// threats far from a segment are rejected by its bounding box, and the 45 degree tests are
+// made on cross and dot products; an angle is computed only when it is added to the cost (or
+// when the test is too close to call, so the decision is the public code's).
+
+#include "starling/path_planning/cost_breakdown.hpp"
+#include "starling/path_planning/path_model.hpp"
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace starling::path_planning {
+
+class ReferenceCost {
+  public:
+    explicit ReferenceCost(std::shared_ptr<const PathModel> model);
+
+    // x: the N decision points interleaved (x, y, height above ground), pixel units. Returns the
+    // weighted cost, +inf when infeasible. Without a breakdown it stops at the first infinite
+    // term; with one, every term is computed.
+    double evaluate(std::span<const double> x, CostBreakdown* breakdown = nullptr) const;
+
+  private:
+    struct ThreatBand {
+        double x, y;
+        double collision;  // R + drone size: closer is a collision
+        double outer;      // R + drone size + danger distance: farther costs nothing
+    };
+    double threat_cost(std::size_t points, bool stop_at_infinity) const;
+    double smoothness_cost(std::size_t points) const;
+
+    std::shared_ptr<const PathModel> model_;
+    const Terrain* terrain_;
+    std::vector<ThreatBand> threats_;
+    double start_altitude_ = 0.0;
+    double goal_altitude_ = 0.0;
+    double altitude_middle_ = 0.0;
+    // Per path point (start, waypoints, goal): x, y, absolute altitude.
+    mutable std::vector<double> px_, py_, pz_;
+    // Per segment: horizontal components and length; nearest non-zero segment before/after.
+    mutable std::vector<double> sx_, sy_, sl_;
+    mutable std::vector<int> previous_nonzero_, next_nonzero_;
+};
+
+}  // namespace starling::path_planning

@@ -1,0 +1,56 @@
+#pragma once
+// The safe cost: the paper's equations (section 2) in metres, plus what a real flight needs and
+// the public code skips:
+//   F1  3D length of the path (absolute altitudes, bilinear ground);
+//   F2  threat cost of eq. 2, with d the clearance to each threat's solid cylinder: a threat
+//       with a top height can be overflown; closer than the drone size D is a collision (inf);
+//   F3  eq. 3-4: |h - (h_min + h_max)/2| per waypoint, inf when h leaves [h_min, h_max]; also
+//       inf when any point of a segment, sampled at the DEM's resolution, comes closer to the
+//       ground than the ground clearance;
+//   F4  eq. 9: a1 * turning angles + a2 * changes of climb angle, in degrees (angles at or below
+//       the scenario's thresholds are free; the thresholds default to 0, the paper's form).
+// A path is feasible when every term is finite. docs/cost-model.md justifies each choice.
+
+#include "starling/path_planning/cost_breakdown.hpp"
+#include "starling/path_planning/path_model.hpp"
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace starling::path_planning {
+
+class SafeCost {
+  public:
+    explicit SafeCost(std::shared_ptr<const PathModel> model);
+
+    // x: the N decision points interleaved (x, y, height above ground), metres.
+    double evaluate(std::span<const double> x, CostBreakdown* breakdown = nullptr) const;
+
+    // The least clearance between the segment a-b (x, y, absolute altitude) and the threat's
+    // solid cylinder (radius, from below the ground up to `top`): the paper's d - R.
+    static double cylinder_clearance(const double a[3], const double b[3], double cx, double cy,
+                                     double radius, double top);
+
+  private:
+    struct ThreatZone {
+        double x, y, radius;
+        double collision;  // R + D
+        double outer;      // R + D + S
+        double top;        // absolute altitude of the top; +inf without one
+    };
+    bool segment_clears_ground(std::size_t s) const;
+    double threat_cost(std::size_t points, bool stop_at_infinity) const;
+    double smoothness_cost(std::size_t points) const;
+
+    std::shared_ptr<const PathModel> model_;
+    const Terrain* terrain_;
+    std::vector<ThreatZone> threats_;
+    double start_altitude_ = 0.0;
+    double goal_altitude_ = 0.0;
+    double sample_step_ = 1.0;
+    mutable std::vector<double> px_, py_, pz_, agl_;
+    mutable std::vector<double> sx_, sy_, sl_;
+};
+
+}  // namespace starling::path_planning

@@ -1,0 +1,66 @@
+#pragma once
+// The `uav-path` problem: a scenario seen as a starling::Problem.
+//
+// Decision vector: the N = n - 2 waypoints between start and goal, interleaved
+// [x1, y1, z1, x2, y2, z2, ...], x and y in the mode's map units (reference: 1-based DEM pixels;
+// safe: metres), z the height above the ground in metres. bounds(): the map for x and y,
+// [h_min, h_max] for z. anchor(): start and goal, so chained encodings (spherical-chain) build
+// the paper's search box. terms(): F1..F4 unweighted and the weighted total.
+
+#include "starling/path_planning/path_model.hpp"
+#include "starling/path_planning/reference_cost.hpp"
+#include "starling/path_planning/safe_cost.hpp"
+#include "starling/problem.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+
+namespace starling::path_planning {
+
+// One point of a path as users read it.
+struct PathPoint {
+    double x = 0.0;
+    double y = 0.0;
+    double agl = 0.0;   // height above ground, metres
+    double amsl = 0.0;  // absolute altitude, metres (as the mode computes it)
+};
+
+class UavPathProblem {
+  public:
+    explicit UavPathProblem(std::shared_ptr<const PathModel> model);
+
+    std::string name() const { return "uav-path"; }
+    std::size_t dimension() const { return 3 * model_->points(); }
+    const Bounds& bounds() const { return bounds_; }
+    double evaluate(std::span<const double> x) const {
+        return reference_ ? reference_->evaluate(x) : safe_->evaluate(x);
+    }
+    CostBreakdown breakdown(std::span<const double> x) const;
+    Evaluation terms(std::span<const double> x) const;
+    std::optional<ChainAnchor> anchor() const;
+    nlohmann::json describe_solution(std::span<const double> x) const;
+    nlohmann::json metadata() const;
+
+    const PathModel& model() const { return *model_; }
+    std::shared_ptr<const PathModel> shared_model() const { return model_; }
+    // Start, the waypoints of x, goal.
+    std::vector<PathPoint> path(std::span<const double> x) const;
+
+  private:
+    std::shared_ptr<const PathModel> model_;
+    Bounds bounds_;
+    std::optional<ReferenceCost> reference_;
+    std::optional<SafeCost> safe_;
+};
+
+// Builds the problem for a scenario file. mode: nullopt for the scenario's own; nodes: 0 for
+// the scenario's own.
+UavPathProblem make_uav_path_problem(const std::filesystem::path& scenario_file,
+                                     std::optional<CostMode> mode = std::nullopt,
+                                     std::size_t nodes = 0);
+
+// A terrain grid of at most `limit` x `limit` samples for drawing, in the mode's map units.
+nlohmann::json terrain_preview(const PathModel& model, std::size_t limit = 256);
+
+}  // namespace starling::path_planning

@@ -1,0 +1,253 @@
+// starling plan: one path on one scenario, printed and written as CSV and JSON.
+
+#include "commands.hpp"
+
+#include "starling/error.hpp"
+#include "starling/experiment.hpp"
+#include "starling/path_planning/uav_path_problem.hpp"
+#include "starling/solve.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace po = boost::program_options;
+
+namespace starling::path_planning {
+
+namespace {
+
+nlohmann::json number_or_null(double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+struct Settings {
+    std::map<std::string, ParameterValue> algorithm;
+    std::map<std::string, ParameterValue> encoding;
+    Termination termination;
+};
+
+// --set KEY=VALUE: an algorithm parameter, encoding.KEY for the encoding, or a termination
+// limit (iterations, evaluations, seconds, target). Values are checked like YAML values.
+Settings read_settings(const std::vector<std::string>& sets, const AlgorithmEntry& algorithm,
+                       const EncodingEntry& encoding) {
+    Settings s;
+    for (const std::string& item : sets) {
+        const auto equals = item.find('=');
+        if (equals == std::string::npos || equals == 0)
+            throw Error(fmt::format("--set '{}': expected KEY=VALUE", item));
+        const std::string key = item.substr(0, equals);
+        const std::string value = item.substr(equals + 1);
+        const ConfigLocation where{"--set", key};
+        if (key == "iterations" || key == "evaluations") {
+            const ParameterSpec spec = integer_parameter(key, 1, 1, 1e15, "");
+            const auto n =
+                std::uint64_t(std::get<std::int64_t>(parameter_from_text(spec, value, where)));
+            (key == "iterations" ? s.termination.iterations : s.termination.evaluations) = n;
+        } else if (key == "seconds") {
+            const ParameterSpec spec = real_parameter(key, 1, 1e-9, {}, "");
+            s.termination.seconds = std::get<double>(parameter_from_text(spec, value, where));
+        } else if (key == "target") {
+            const ParameterSpec spec = real_parameter(key, 0, {}, {}, "");
+            s.termination.target = std::get<double>(parameter_from_text(spec, value, where));
+        } else if (key.rfind("encoding.", 0) == 0) {
+            const std::string name = key.substr(9);
+            const ParameterSpec* spec = encoding.info.find(name);
+            if (!spec) {
+                std::vector<std::string> names;
+                for (const auto& p : encoding.info.parameters)
+                    names.push_back("encoding." + p.name);
+                throw ConfigError(where, fmt::format("encoding '{}' has no parameter '{}'{}{}",
+                                                     encoding.info.name, name,
+                                                     names.empty() ? "" : "; expected one of: ",
+                                                     fmt::format("{}", fmt::join(names, ", "))));
+            }
+            s.encoding[name] = parameter_from_text(*spec, value, where);
+        } else {
+            const ParameterSpec* spec = algorithm.info.find(key);
+            if (!spec) {
+                std::vector<std::string> names{"iterations", "evaluations", "seconds", "target"};
+                for (const auto& p : algorithm.info.parameters)
+                    names.push_back(p.name);
+                throw ConfigError(where,
+                                  fmt::format("'{}' has no parameter '{}'; expected one "
+                                              "of: {}, or encoding.KEY",
+                                              algorithm.info.name, key, fmt::join(names, ", ")));
+            }
+            s.algorithm[key] = parameter_from_text(*spec, value, where);
+        }
+    }
+    return s;
+}
+
+void write_outputs(const std::filesystem::path& folder, const AnyProblem& problem,
+                   const nlohmann::json& plan) {
+    std::filesystem::create_directories(folder);
+    {
+        std::ofstream csv(folder / "path.csv");
+        csv << "index,x,y,agl,amsl\n";
+        std::size_t i = 0;
+        for (const auto& p : plan["solution"]["path"]) {
+            const double amsl = p["amsl"].is_null() ? std::nan("") : p["amsl"].get<double>();
+            csv << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g}\n", i++, p["x"].get<double>(),
+                               p["y"].get<double>(), p["agl"].get<double>(), amsl);
+        }
+        if (!csv) throw Error(fmt::format("cannot write {}", (folder / "path.csv").string()));
+    }
+    std::ofstream json(folder / "plan.json");
+    json << plan.dump(2) << "\n";
+    std::ofstream meta(folder / "problem.json");
+    meta << nlohmann::json{{"name", problem.name()}, {"metadata", problem.metadata()}}.dump()
+         << "\n";
+    if (!json || !meta) throw Error(fmt::format("cannot write into {}", folder.string()));
+}
+
+}  // namespace
+
+AnyProblem make_registered_problem(const Registry& registry, const std::string& scenario,
+                                   const std::string& mode, std::size_t nodes) {
+    const ProblemEntry& entry = registry.problem("uav-path");
+    std::map<std::string, ParameterValue> given{{"scenario", scenario}};
+    if (!mode.empty()) given["mode"] = mode;
+    if (nodes != 0) given["nodes"] = std::int64_t(nodes);
+    const ParameterSet parameters =
+        resolve_parameters(entry.info, given, ConfigLocation{"command line", ""});
+    return entry.make(parameters, ProblemContext{"."});
+}
+
+int command_plan(const std::vector<std::string>& args, const Registry& registry) {
+    po::options_description options("starling plan SCENARIO.yaml [options]");
+    options.add_options()("help,h", "show this help")(
+        "algorithm,a", po::value<std::string>()->default_value("spso"),
+        "algorithm (starling list shows them)")(
+        "seed,s", po::value<std::uint64_t>()->default_value(1), "random seed")(
+        "set", po::value<std::vector<std::string>>()->composing(),
+        "KEY=VALUE: an algorithm parameter (e.g. population=500, update=asynchronous), "
+        "encoding.KEY=VALUE, or a limit: iterations=200, evaluations=N, seconds=S, target=F")(
+        "encoding,e", po::value<std::string>(), "encoding (default: the algorithm's own)")(
+        "mode,m", po::value<std::string>(),
+        "cost mode: reference or safe (default: the scenario's)")(
+        "nodes,n", po::value<std::size_t>(),
+        "path points including start and goal (default: the "
+        "scenario's)")("out,o", po::value<std::string>(),
+                       "write path.csv, plan.json and problem.json here")(
+        "quiet,q", "print only the summary line")("scenario", po::value<std::string>(),
+                                                  "the scenario file (YAML)");
+    po::positional_options_description positional;
+    positional.add("scenario", 1);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+    po::notify(vm);
+    if (vm.count("help") || !vm.count("scenario")) {
+        std::cout << "Plans one UAV path on a scenario and prints its cost terms, feasibility and\n"
+                     "waypoints. Default: spso (PSO with the spherical-chain encoding) at the\n"
+                     "paper's settings, 500 particles and 200 iterations.\n"
+                     "Exit status: 0 when the path found is feasible, 3 when it is not.\n"
+                     "Scenario format: docs/scenarios.md; cost model: docs/cost-model.md.\n\n"
+                  << options
+                  << "\nexample:\n  starling plan configs/scenarios/christmas-ref.yaml "
+                     "--set update=asynchronous --out plan-out\n";
+        return vm.count("help") ? 0 : 2;
+    }
+    const std::string scenario = vm["scenario"].as<std::string>();
+    const std::string mode = vm.count("mode") ? vm["mode"].as<std::string>() : "";
+    const std::size_t nodes = vm.count("nodes") ? vm["nodes"].as<std::size_t>() : 0;
+    const AnyProblem problem = make_registered_problem(registry, scenario, mode, nodes);
+    const auto* path_problem = problem.extract<UavPathProblem>();
+
+    const std::string algorithm_name = vm["algorithm"].as<std::string>();
+    const AlgorithmEntry& algorithm = registry.algorithm(algorithm_name);
+    const std::string encoding_name =
+        vm.count("encoding") ? vm["encoding"].as<std::string>() : algorithm.default_encoding;
+    const EncodingEntry& encoding_entry = registry.encoding(encoding_name);
+    const Settings settings = read_settings(
+        vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{},
+        algorithm, encoding_entry);
+    const ParameterSet algorithm_parameters =
+        resolve_parameters(algorithm.info, settings.algorithm, ConfigLocation{"--set", ""});
+    const ParameterSet encoding_parameters =
+        resolve_parameters(encoding_entry.info, settings.encoding, ConfigLocation{"--set", ""});
+    Termination termination = settings.termination;
+    if (!termination.any()) termination.iterations = 200;
+    const AnyOptimizer optimizer = algorithm.make(algorithm_parameters, registry);
+    const AnyEncoding encoding =
+        make_encoding(registry, encoding_name, encoding_parameters, problem);
+    const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
+
+    const RunResult result =
+        solve(problem, encoding, optimizer, termination, seed, {}, {}, algorithm_name);
+
+    nlohmann::json terms = nlohmann::json::object();
+    for (const auto& t : result.evaluation.terms)
+        terms[t.name] = number_or_null(t.value);
+    nlohmann::json trace = {{"iteration", nlohmann::json::array()},
+                            {"evaluations", nlohmann::json::array()},
+                            {"best", nlohmann::json::array()}};
+    for (const auto& p : result.trace) {
+        trace["iteration"].push_back(p.iteration);
+        trace["evaluations"].push_back(p.evaluations);
+        trace["best"].push_back(number_or_null(p.best_fitness));
+    }
+    const PathModel* model = path_problem ? &path_problem->model() : nullptr;
+    const nlohmann::json plan = {
+        {"format", 1},
+        {"scenario", model ? model->scenario_file.string() : scenario},
+        {"mode", model ? to_string(model->mode) : mode},
+        {"nodes", model ? model->nodes : nodes},
+        {"units", {{"xy", model ? model->xy_unit() : "?"}, {"z", "m"}}},
+        {"algorithm",
+         {{"name", algorithm_name},
+          {"parameters", to_json(algorithm_parameters)},
+          {"encoding", {{"name", encoding_name}, {"parameters", to_json(encoding_parameters)}}}}},
+        {"seed", seed},
+        {"termination", to_json(termination)},
+        {"result",
+         {{"fitness", number_or_null(result.best_fitness)},
+          {"feasible", result.evaluation.feasible},
+          {"terms", terms},
+          {"evaluations", result.evaluations},
+          {"iterations", result.iterations},
+          {"stop_reason", to_string(result.stop_reason)},
+          {"wall_seconds", result.wall_seconds}}},
+        {"solution", result.solution},
+        {"genotype", std::vector<double>(result.best_genotype.begin(), result.best_genotype.end())},
+        {"decision", std::vector<double>(result.best_decision.begin(), result.best_decision.end())},
+        {"trace", trace},
+    };
+
+    const std::string unit = model ? model->xy_unit() : "";
+    fmt::print("{}: {} with {}, seed {}: cost {:.6f} ({}) after {} evaluations in {:.3f} s\n",
+               model ? model->scenario_name : scenario, algorithm_name, encoding_name, seed,
+               result.best_fitness, result.evaluation.feasible ? "feasible" : "INFEASIBLE",
+               result.evaluations, result.wall_seconds);
+    if (!vm.count("quiet")) {
+        if (model)
+            fmt::print("  mode {}, {} nodes, x and y in {}, heights in m\n", to_string(model->mode),
+                       model->nodes, unit);
+        static const char* meanings[] = {"length", "threats", "altitude", "smoothness"};
+        for (std::size_t i = 0; i < result.evaluation.terms.size(); ++i)
+            fmt::print("  {:<3} {:<11} {:.6f}\n", result.evaluation.terms[i].name,
+                       i < 4 ? meanings[i] : "", result.evaluation.terms[i].value);
+        fmt::print("  {:>4} {:>12} {:>12} {:>9} {:>9}\n", "#", "x", "y", "agl", "amsl");
+        std::size_t i = 0;
+        for (const auto& p : result.solution["path"])
+            fmt::print("  {:>4} {:>12.3f} {:>12.3f} {:>9.3f} {:>9.3f}\n", i++, p["x"].get<double>(),
+                       p["y"].get<double>(), p["agl"].get<double>(),
+                       p["amsl"].is_null() ? std::nan("") : p["amsl"].get<double>());
+    }
+    if (vm.count("out")) {
+        const std::filesystem::path out = vm["out"].as<std::string>();
+        write_outputs(out, problem, plan);
+        if (!vm.count("quiet"))
+            fmt::print("wrote {}, {}, {}\n", (out / "path.csv").string(),
+                       (out / "plan.json").string(), (out / "problem.json").string());
+    }
+    return result.evaluation.feasible ? 0 : 3;
+}
+
+}  // namespace starling::path_planning

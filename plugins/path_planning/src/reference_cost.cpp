@@ -1,0 +1,197 @@
+#include "starling/path_planning/reference_cost.hpp"
+
+#include "starling/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace starling::path_planning {
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+// Octave's atan2d(y, x) is 180 ./ pi .* atan2(y, x): the factor is rounded first.
+constexpr double degrees_per_radian = 180.0 / std::numbers::pi;
+// A 45 degree test decided from cross and dot products is trusted only when they differ by more
+// than this (relative); closer calls compute the angles as the public code does.
+constexpr double too_close_to_call = 1e-10;
+
+inline double atan2d(double y, double x) {
+    return degrees_per_radian * std::atan2(y, x);
+}
+
+// Is the angle between two plane vectors, given as |cross| >= 0 and dot, above 45 degrees?
+// Exactly when |cross| > dot; when the two are too close to call, `exact` decides (the public
+// code's own arithmetic).
+template <class Exact>
+inline bool above_45_degrees(double cross, double dot, Exact exact) {
+    const double gap = cross - dot;
+    if (std::abs(gap) > too_close_to_call * (cross + std::abs(dot))) return gap > 0.0;
+    return exact() > 45.0;
+}
+
+// DistP2S.m: distance from point (cx, cy) to the segment a-b, in the public code's arithmetic.
+inline double distance_to_segment(double cx, double cy, double ax, double ay, double bx, double by,
+                                  double length) {
+    if (length != 0.0) {
+        const double abx = bx - ax, aby = by - ay;
+        const double dot_b = (ax - bx) * (cx - bx) + (ay - by) * (cy - by);
+        const double dot_a = abx * (cx - ax) + aby * (cy - ay);
+        if (dot_b * dot_a >= 0.0) {
+            const double det = abx * (cy - ay) - aby * (cx - ax);
+            return std::abs(det) / length;
+        }
+        return std::min(std::sqrt((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy)),
+                        std::sqrt((bx - cx) * (bx - cx) + (by - cy) * (by - cy)));
+    }
+    return std::sqrt((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy));
+}
+
+}  // namespace
+
+ReferenceCost::ReferenceCost(std::shared_ptr<const PathModel> model)
+    : model_(std::move(model)), terrain_(model_->terrain.get()) {
+    if (model_->mode != CostMode::reference)
+        throw Error("ReferenceCost needs a model built for reference mode");
+    for (const Threat& t : model_->threats)
+        threats_.push_back({t.x, t.y, t.radius + model_->drone_size,
+                            t.radius + model_->drone_size + model_->danger_distance});
+    start_altitude_ = *model_->altitude(model_->start[0], model_->start[1], model_->start[2]);
+    goal_altitude_ = *model_->altitude(model_->goal[0], model_->goal[1], model_->goal[2]);
+    altitude_middle_ = (model_->altitude_max + model_->altitude_min) / 2.0;
+    const std::size_t n = model_->nodes;
+    px_.resize(n);
+    py_.resize(n);
+    pz_.resize(n);
+    sx_.resize(n - 1);
+    sy_.resize(n - 1);
+    sl_.resize(n - 1);
+    previous_nonzero_.resize(n - 1);
+    next_nonzero_.resize(n - 1);
+}
+
+double ReferenceCost::threat_cost(std::size_t points, bool stop_at_infinity) const {
+    // MyCost.m's order: threats outside, segments inside.
+    double cost = 0.0;
+    for (const ThreatBand& t : threats_) {
+        for (std::size_t s = 0; s + 1 < points; ++s) {
+            const double ax = px_[s], ay = py_[s], bx = px_[s + 1], by = py_[s + 1];
+            // The distance to the segment is at least the distance to its bounding box: a
+            // threat clearly farther than the outer band costs nothing.
+            const double gap = std::max(std::max(std::min(ax, bx) - t.x, t.x - std::max(ax, bx)),
+                                        std::max(std::min(ay, by) - t.y, t.y - std::max(ay, by)));
+            if (gap > t.outer * (1.0 + 1e-12)) continue;
+            const double d = distance_to_segment(t.x, t.y, ax, ay, bx, by, sl_[s]);
+            if (d > t.outer) continue;
+            if (d < t.collision) {
+                cost = infinity;
+                if (stop_at_infinity) return cost;
+            } else {
+                cost += t.outer - d;
+            }
+        }
+    }
+    return cost;
+}
+
+double ReferenceCost::smoothness_cost(std::size_t points) const {
+    const std::size_t segments = points - 1;
+    // The nearest non-zero horizontal projection at or before / at or after each segment
+    // (MyCost.m's two search loops), -1 when there is none (the zero vector).
+    int last = -1;
+    for (std::size_t s = 0; s < segments; ++s) {
+        if (sx_[s] != 0.0 || sy_[s] != 0.0) last = int(s);
+        previous_nonzero_[s] = last;
+    }
+    last = -1;
+    for (std::size_t s = segments; s-- > 0;) {
+        if (sx_[s] != 0.0 || sy_[s] != 0.0) last = int(s);
+        next_nonzero_[s] = last;
+    }
+    // The public code's thresholds are 45 degrees for both (reference_cost_settings()).
+    double cost = 0.0;
+    for (std::size_t v = 1; v + 1 < points; ++v) {
+        const int s1 = previous_nonzero_[v - 1];
+        const int s2 = next_nonzero_[v];
+        const double ax = s1 >= 0 ? sx_[std::size_t(s1)] : 0.0;
+        const double ay = s1 >= 0 ? sy_[std::size_t(s1)] : 0.0;
+        const double al = s1 >= 0 ? sl_[std::size_t(s1)] : 0.0;
+        const double bx = s2 >= 0 ? sx_[std::size_t(s2)] : 0.0;
+        const double by = s2 >= 0 ? sy_[std::size_t(s2)] : 0.0;
+        const double bl = s2 >= 0 ? sl_[std::size_t(s2)] : 0.0;
+
+        // Turning angle atan2d(|seg1 x seg2|, seg1 . seg2), 0 when either is the zero vector.
+        const double cross = std::abs(ax * by - ay * bx);
+        const double dot = ax * bx + ay * by;
+        if (above_45_degrees(cross, dot, [&] { return atan2d(cross, dot); }))
+            cost += atan2d(cross, dot);
+
+        // Climb angles: vertical differences of the actual points over the (possibly
+        // substituted) horizontal lengths. Their difference exceeds 45 degrees exactly when the
+        // angle between the vectors (length, rise) does; atan2(0, 0) = 0 reads as (1, 0).
+        const double rise1 = pz_[v] - pz_[v - 1];
+        const double rise2 = pz_[v + 1] - pz_[v];
+        const double u = (al == 0.0 && rise1 == 0.0) ? 1.0 : al;
+        const double w = (bl == 0.0 && rise2 == 0.0) ? 1.0 : bl;
+        auto climb_change = [&] { return std::abs(atan2d(rise2, bl) - atan2d(rise1, al)); };
+        if (above_45_degrees(std::abs(u * rise2 - rise1 * w), u * w + rise1 * rise2, climb_change))
+            cost += climb_change();
+    }
+    return cost;
+}
+
+double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) const {
+    const std::size_t waypoints = model_->points();
+    const std::size_t points = waypoints + 2;
+    if (x.size() != 3 * waypoints) throw Error("uav-path: decision vector of the wrong size");
+    const std::size_t columns = terrain_->columns();
+    const double max_column = double(columns), max_row = double(terrain_->rows());
+    const float* heights = terrain_->data();
+
+    px_[0] = model_->start[0];
+    py_[0] = model_->start[1];
+    pz_[0] = start_altitude_;
+    double altitude_cost = 0.0;
+    for (std::size_t k = 0, i = 0; k < waypoints; ++k, i += 3) {
+        const double X = x[i], Y = x[i + 1], Z = x[i + 2];
+        const double column = std::round(X), row = std::round(Y);
+        if (!(column >= 1.0 && column <= max_column && row >= 1.0 && row <= max_row)) {
+            // Off the grid: the public code would fail to index H; the path is infeasible.
+            if (breakdown) *breakdown = {{infinity, infinity, infinity, infinity}, infinity, false};
+            return infinity;
+        }
+        const float ground = heights[(std::size_t(row) - 1) * columns + std::size_t(column) - 1];
+        px_[k + 1] = X;
+        py_[k + 1] = Y;
+        pz_[k + 1] = double(float(Z) + ground);  // single precision, as MATLAB's double + single
+        altitude_cost += Z < 0.0 ? infinity : std::abs(Z - altitude_middle_);
+    }
+    px_[points - 1] = model_->goal[0];
+    py_[points - 1] = model_->goal[1];
+    pz_[points - 1] = goal_altitude_;
+
+    double length = 0.0;
+    for (std::size_t s = 0; s + 1 < points; ++s) {
+        const double dx = px_[s + 1] - px_[s], dy = py_[s + 1] - py_[s], dz = pz_[s + 1] - pz_[s];
+        length += std::sqrt(dx * dx + dy * dy + dz * dz);
+        sx_[s] = dx;
+        sy_[s] = dy;
+        sl_[s] = std::sqrt(dx * dx + dy * dy);
+    }
+
+    const double threats = threat_cost(points, breakdown == nullptr);
+    if (!breakdown && (threats == infinity || altitude_cost == infinity)) return infinity;
+    const double smoothness = smoothness_cost(points);
+    const auto& b = model_->weights;
+    const double total = b[0] * length + b[1] * threats + b[2] * altitude_cost + b[3] * smoothness;
+    if (breakdown) {
+        breakdown->terms = {length, threats, altitude_cost, smoothness};
+        breakdown->total = total;
+        breakdown->feasible = total < infinity;
+    }
+    return total;
+}
+
+}  // namespace starling::path_planning

@@ -1,0 +1,273 @@
+#include "starling/path_planning/scenario.hpp"
+
+#include "starling/error.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+
+namespace starling::path_planning {
+
+std::string to_string(CostMode mode) {
+    return mode == CostMode::reference ? "reference" : "safe";
+}
+std::string to_string(Units units) {
+    return units == Units::pixel ? "pixel" : "metre";
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+using Where = ConfigLocation;
+
+void require_map(const YAML::Node& node, const Where& where) {
+    if (!node.IsMap()) throw ConfigError(where, "expected a mapping of keys to values");
+}
+
+void check_keys(const YAML::Node& node, const std::set<std::string>& allowed, const Where& where) {
+    for (const auto& kv : node) {
+        const std::string key = kv.first.as<std::string>();
+        if (!allowed.count(key))
+            throw ConfigError(where.child(key), fmt::format("unknown key; expected one of: {}",
+                                                            fmt::join(allowed, ", ")));
+    }
+}
+
+std::string text(const YAML::Node& node, const Where& where) {
+    if (!node.IsScalar()) throw ConfigError(where, "expected a single value");
+    return node.Scalar();
+}
+
+struct Range {
+    std::optional<double> min;
+    bool min_exclusive = false;
+    std::optional<double> max;
+};
+
+double real(const YAML::Node& node, const Where& where, Range range = {}) {
+    const std::string t = text(node, where);
+    double v = 0.0;
+    try {
+        v = node.as<double>();
+    } catch (const YAML::Exception&) {
+        throw ConfigError(where, fmt::format("cannot read '{}' as a number", t));
+    }
+    if (!std::isfinite(v))
+        throw ConfigError(where, fmt::format("expected a finite number, got {}", t));
+    if (range.min && (range.min_exclusive ? !(v > *range.min) : !(v >= *range.min)))
+        throw ConfigError(where, fmt::format("expected a number {} {}, got {}",
+                                             range.min_exclusive ? ">" : ">=", *range.min, t));
+    if (range.max && !(v <= *range.max))
+        throw ConfigError(where, fmt::format("expected a number <= {}, got {}", *range.max, t));
+    return v;
+}
+
+std::uint64_t whole(const YAML::Node& node, const Where& where, double min) {
+    const double v = real(node, where, {min});
+    if (v != std::floor(v) || v > 9.0e15)
+        throw ConfigError(where, fmt::format("expected a whole number, got {}", node.Scalar()));
+    return std::uint64_t(v);
+}
+
+template <std::size_t N>
+std::array<double, N> reals(const YAML::Node& node, const Where& where, const char* meaning) {
+    if (!node.IsSequence() || node.size() != N)
+        throw ConfigError(where, fmt::format("expected a list of {} numbers: {}", N, meaning));
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i)
+        out[i] = real(node[i], where.index(i));
+    return out;
+}
+
+GeographicPoint geographic_point(const YAML::Node& node, const Where& where) {
+    require_map(node, where);
+    check_keys(node, {"latitude", "longitude"}, where);
+    if (!node["latitude"] || !node["longitude"])
+        throw ConfigError(where, "give both 'latitude' and 'longitude' (degrees)");
+    return {real(node["latitude"], where.child("latitude"), {-85.0, false, 85.0}),
+            real(node["longitude"], where.child("longitude"), {-180.0, false, 180.0})};
+}
+
+TerrainSpec parse_terrain(const YAML::Node& node, const Where& where, const fs::path& folder) {
+    require_map(node, where);
+    TerrainSpec t;
+    const std::string type = node["type"] ? text(node["type"], where.child("type")) : "";
+    const Range positive{0.0, true};
+    if (type == "dem") {
+        check_keys(node, {"type", "file", "nodata_height"}, where);
+        if (!node["file"]) throw ConfigError(where, "a 'dem' terrain needs 'file' (a GeoTIFF)");
+        const fs::path file = text(node["file"], where.child("file"));
+        t.kind = TerrainKind::dem;
+        t.dem = (file.is_absolute() ? file : folder / file).lexically_normal();
+        if (node["nodata_height"])
+            t.nodata_height = real(node["nodata_height"], where.child("nodata_height"));
+    } else if (type == "synthetic") {
+        check_keys(node,
+                   {"type", "seed", "width", "depth", "resolution", "base", "relief", "origin"},
+                   where);
+        t.kind = TerrainKind::synthetic;
+        auto& s = t.synthetic;
+        if (node["seed"]) s.seed = whole(node["seed"], where.child("seed"), 0.0);
+        if (node["width"]) s.width = real(node["width"], where.child("width"), positive);
+        if (node["depth"]) s.depth = real(node["depth"], where.child("depth"), positive);
+        if (node["resolution"])
+            s.resolution = real(node["resolution"], where.child("resolution"), positive);
+        if (node["base"]) s.base = real(node["base"], where.child("base"));
+        if (node["relief"]) s.relief = real(node["relief"], where.child("relief"), {0.0});
+        if (node["origin"]) s.origin = geographic_point(node["origin"], where.child("origin"));
+    } else if (type == "flat") {
+        check_keys(node, {"type", "height", "width", "depth", "resolution", "origin"}, where);
+        t.kind = TerrainKind::flat;
+        auto& f = t.flat;
+        if (node["height"]) f.height = real(node["height"], where.child("height"));
+        if (node["width"]) f.width = real(node["width"], where.child("width"), positive);
+        if (node["depth"]) f.depth = real(node["depth"], where.child("depth"), positive);
+        if (node["resolution"])
+            f.resolution = real(node["resolution"], where.child("resolution"), positive);
+        if (node["origin"]) f.origin = geographic_point(node["origin"], where.child("origin"));
+    } else {
+        throw ConfigError(where.child("type"),
+                          type.empty() ? "missing; expected one of: dem, synthetic, flat"
+                                       : fmt::format("unknown terrain type '{}'; expected one "
+                                                     "of: dem, synthetic, flat",
+                                                     type));
+    }
+    return t;
+}
+
+ThreatSpec parse_threat(const YAML::Node& node, const Where& where) {
+    require_map(node, where);
+    check_keys(node, {"x", "y", "radius", "height"}, where);
+    for (const char* key : {"x", "y", "radius"})
+        if (!node[key]) throw ConfigError(where, fmt::format("a threat needs '{}'", key));
+    ThreatSpec t;
+    t.x = real(node["x"], where.child("x"));
+    t.y = real(node["y"], where.child("y"));
+    t.radius = real(node["radius"], where.child("radius"), {0.0, true});
+    if (node["height"] && !node["height"].IsNull())
+        t.height = real(node["height"], where.child("height"), {0.0, true});
+    return t;
+}
+
+CostSettings parse_cost(const YAML::Node& node, const Where& where) {
+    require_map(node, where);
+    check_keys(node,
+               {"weights", "drone_size", "danger_distance", "turn_weight", "climb_weight",
+                "turn_threshold", "climb_threshold", "ground_clearance"},
+               where);
+    CostSettings c;
+    if (node["weights"]) {
+        c.weights = reals<4>(node["weights"], where.child("weights"), "b1 b2 b3 b4");
+        for (std::size_t i = 0; i < 4; ++i)
+            if (c.weights[i] < 0)
+                throw ConfigError(where.child("weights").index(i), "weights must be >= 0");
+    }
+    const Range nonnegative{0.0};
+    if (node["drone_size"])
+        c.drone_size = real(node["drone_size"], where.child("drone_size"), nonnegative);
+    if (node["danger_distance"])
+        c.danger_distance =
+            real(node["danger_distance"], where.child("danger_distance"), nonnegative);
+    if (node["turn_weight"])
+        c.turn_weight = real(node["turn_weight"], where.child("turn_weight"), nonnegative);
+    if (node["climb_weight"])
+        c.climb_weight = real(node["climb_weight"], where.child("climb_weight"), nonnegative);
+    if (node["turn_threshold"])
+        c.turn_threshold =
+            real(node["turn_threshold"], where.child("turn_threshold"), {0.0, false, 180.0});
+    if (node["climb_threshold"])
+        c.climb_threshold =
+            real(node["climb_threshold"], where.child("climb_threshold"), {0.0, false, 180.0});
+    if (node["ground_clearance"])
+        c.ground_clearance =
+            real(node["ground_clearance"], where.child("ground_clearance"), nonnegative);
+    return c;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::filesystem::path& path) {
+    const fs::path file = fs::absolute(path).lexically_normal();
+    const Where top{file.string(), ""};
+    std::error_code ec;
+    if (!fs::exists(file, ec)) throw ConfigError(top, "scenario file not found");
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(file.string());
+    } catch (const YAML::Exception& e) {
+        throw ConfigError(top, fmt::format("not valid YAML (line {}, column {}): {}",
+                                           e.mark.line + 1, e.mark.column + 1, e.msg));
+    }
+    if (!root || root.IsNull()) throw ConfigError(top, "the scenario file is empty");
+    require_map(root, top);
+    check_keys(root,
+               {"name", "description", "mode", "units", "terrain", "start", "goal", "nodes",
+                "altitude", "threats", "cost"},
+               top);
+
+    Scenario s;
+    s.file = file;
+    s.name = root["name"] ? text(root["name"], top.child("name")) : file.stem().string();
+    if (root["description"]) s.description = text(root["description"], top.child("description"));
+    if (root["mode"]) {
+        const std::string mode = text(root["mode"], top.child("mode"));
+        if (mode == "reference")
+            s.mode = CostMode::reference;
+        else if (mode == "safe")
+            s.mode = CostMode::safe;
+        else
+            throw ConfigError(top.child("mode"),
+                              fmt::format("unknown mode '{}'; expected reference or safe", mode));
+    }
+    if (root["units"]) {
+        const std::string units = text(root["units"], top.child("units"));
+        if (units == "pixel")
+            s.units = Units::pixel;
+        else if (units == "metre")
+            s.units = Units::metre;
+        else
+            throw ConfigError(top.child("units"),
+                              fmt::format("unknown units '{}'; expected metre or pixel", units));
+    }
+    if (root["terrain"])
+        s.terrain = parse_terrain(root["terrain"], top.child("terrain"), file.parent_path());
+    for (const char* key : {"start", "goal"})
+        if (!root[key])
+            throw ConfigError(top,
+                              fmt::format("missing key '{}' ([x, y, height above ground])", key));
+    s.start = reals<3>(root["start"], top.child("start"), "x, y, height above ground");
+    s.goal = reals<3>(root["goal"], top.child("goal"), "x, y, height above ground");
+    if (root["nodes"]) s.nodes = std::size_t(whole(root["nodes"], top.child("nodes"), 3.0));
+    if (root["altitude"]) {
+        const auto where = top.child("altitude");
+        const YAML::Node a = root["altitude"];
+        require_map(a, where);
+        check_keys(a, {"min", "max"}, where);
+        if (a["min"]) s.altitude_min = real(a["min"], where.child("min"), {0.0});
+        if (a["max"]) s.altitude_max = real(a["max"], where.child("max"), {0.0});
+        if (!(s.altitude_max > s.altitude_min))
+            throw ConfigError(where, fmt::format("max ({}) must be greater than min ({})",
+                                                 s.altitude_max, s.altitude_min));
+    }
+    if (root["threats"] && !root["threats"].IsNull()) {
+        const auto where = top.child("threats");
+        if (!root["threats"].IsSequence()) throw ConfigError(where, "expected a list of threats");
+        for (std::size_t i = 0; i < root["threats"].size(); ++i)
+            s.threats.push_back(parse_threat(root["threats"][i], where.index(i)));
+    }
+    if (root["cost"]) {
+        if (s.mode == CostMode::reference)
+            throw ConfigError(top.child("cost"),
+                              "reference mode fixes every cost constant to the public code's "
+                              "(weights 5 1 10 1, drone size 1, danger distance 10, 45 degree "
+                              "thresholds); remove 'cost' or use mode: safe");
+        s.cost = parse_cost(root["cost"], top.child("cost"));
+        s.cost_given = true;
+    }
+    return s;
+}
+
+}  // namespace starling::path_planning
