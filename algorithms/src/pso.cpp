@@ -9,7 +9,8 @@ std::vector<ParameterSpec> Pso::parameters() {
     return {
         integer_parameter("population", 500, 2, 1e7, "number of particles (the paper: 500)"),
         real_parameter("w", 1.0, 0.0, 10.0, "initial inertia weight"),
-        real_parameter("w_damping", 0.98, 0.0, 1.0, "inertia is multiplied by this every iteration"),
+        real_parameter("w_damping", 0.98, 0.0, 1.0,
+                       "inertia is multiplied by this every iteration"),
         real_parameter("c1", 1.5, 0.0, 10.0, "cognitive coefficient (pull to the personal best)"),
         real_parameter("c2", 1.5, 0.0, 10.0, "social coefficient (pull to the global best)"),
         real_parameter("velocity_fraction", 0.5, 0.0, 1.0,
@@ -21,7 +22,9 @@ std::vector<ParameterSpec> Pso::parameters() {
 }
 
 Pso::Pso(const ParameterSet& p)
-    : settings_{std::size_t(p.integer("population")), p.real("w"),   p.real("w_damping"),
+    : settings_{std::size_t(p.integer("population")),
+                p.real("w"),
+                p.real("w_damping"),
                 p.real("c1"),
                 p.real("c2"),
                 p.real("velocity_fraction"),
@@ -36,7 +39,8 @@ void Pso::optimize(Run& run) const {
 
     Matrix X(D, M), V = Matrix::Zero(D, M);
     for (Eigen::Index i = 0; i < M; ++i)
-        for (Eigen::Index d = 0; d < D; ++d) X(d, i) = rng.uniform(box.lower[d], box.upper[d]);
+        for (Eigen::Index d = 0; d < D; ++d)
+            X(d, i) = rng.uniform(box.lower[d], box.upper[d]);
     std::vector<double> f(std::size_t(M), std::numeric_limits<double>::infinity());
     run.evaluate(X, f);
 
@@ -81,7 +85,8 @@ void Pso::optimize(Run& run) const {
                 }
             }
         } else {
-            for (Eigen::Index i = 0; i < M; ++i) move(i, w);
+            for (Eigen::Index i = 0; i < M; ++i)
+                move(i, w);
             run.evaluate(X, f);
             for (Eigen::Index i = 0; i < M; ++i) {
                 if (f[std::size_t(i)] < pf[std::size_t(i)]) {

@@ -1,6 +1,12 @@
 #include "starling/algorithms/register.hpp"
 
+#include "starling/algorithms/abc.hpp"
+#include "starling/algorithms/cmaes.hpp"
+#include "starling/algorithms/de.hpp"
+#include "starling/algorithms/ga.hpp"
+#include "starling/algorithms/lshade.hpp"
 #include "starling/algorithms/pso.hpp"
+#include "starling/algorithms/qpso.hpp"
 
 namespace starling::algorithms {
 
@@ -9,10 +15,22 @@ namespace {
 // One optimizer, several names: each name pairs it with a default encoding.
 void add_pso(Registry& registry, const std::string& name, const std::string& summary,
              const std::string& encoding, const std::string& reference) {
-    registry.add(AlgorithmEntry{{name, summary, Pso::parameters()},
-                                encoding,
-                                reference,
-                                [](const ParameterSet& p, const Registry&) { return AnyOptimizer(Pso(p)); }});
+    registry.add(AlgorithmEntry{
+        {name, summary, Pso::parameters()},
+        encoding,
+        reference,
+        [](const ParameterSet& p, const Registry&) { return AnyOptimizer(Pso(p)); }});
+}
+
+// An optimizer built from its parameters alone, under its own name, with cartesian by default.
+template <class O>
+void add_plain(Registry& registry, const std::string& name, const std::string& summary,
+               const std::string& reference) {
+    registry.add(
+        AlgorithmEntry{{name, summary, O::parameters()},
+                       "cartesian",
+                       reference,
+                       [](const ParameterSet& p, const Registry&) { return AnyOptimizer(O(p)); }});
 }
 
 }  // namespace
@@ -24,6 +42,29 @@ void register_components(Registry& registry) {
             "spherical-chain", "Phung & Ha 2021, section 4");
     add_pso(registry, "theta-pso", "phase angle-encoded PSO: pso with the phase-angle encoding",
             "phase-angle", "Wei et al. 2008; Phung & Ha 2021, section 3.2");
+    add_plain<Qpso>(registry, "qpso",
+                    "quantum-behaved PSO (mean-best attractor, beta falling linearly)",
+                    "Sun, Feng & Xu 2004; Sun et al. 2012; Phung & Ha 2021, section 3.3");
+    registry.add(AlgorithmEntry{
+        {"ga",
+         "real-coded GA: tournament, SBX/blend, polynomial/gaussian mutation, elitism, plugin "
+         "operators",
+         Ga::parameters()},
+        "cartesian",
+        "Deb & Agrawal 1995 (SBX); Deb 2001 (polynomial mutation); Roberge et al. 2013 (path "
+        "operators); Phung & Ha 2021, section 5.3",
+        [](const ParameterSet& p, const Registry& r) { return AnyOptimizer(Ga(p, r)); }});
+    add_plain<De>(registry, "de", "differential evolution DE/rand/1/bin",
+                  "Storn & Price 1997; Phung & Ha 2021, section 5.3");
+    add_plain<Abc>(
+        registry, "abc", "artificial bee colony (employed, onlooker, scout phases)",
+        "Karaboga & Basturk 2007, 2008; Karaboga & Akay 2009; Phung & Ha 2021, section 5.3");
+    add_plain<Cmaes>(registry, "cmaes",
+                     "(mu/mu_w, lambda)-CMA-ES, bounds by reflection, optional IPOP restarts",
+                     "Hansen 2016 (tutorial, default parameters); Auger & Hansen 2005 (IPOP)");
+    add_plain<Lshade>(registry, "lshade",
+                      "L-SHADE: success-history DE with linear population size reduction",
+                      "Tanabe & Fukunaga 2014");
 }
 
 }  // namespace starling::algorithms

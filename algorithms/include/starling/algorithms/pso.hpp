@@ -15,7 +15,7 @@
 namespace starling::algorithms {
 
 class Pso {
-public:
+  public:
     struct Settings {
         std::size_t population = 500;
         double inertia = 1.0;
@@ -35,7 +35,7 @@ public:
 
     static std::vector<ParameterSpec> parameters();
 
-private:
+  private:
     Settings settings_;
 };
 

@@ -1,0 +1,41 @@
+#pragma once
+// Differential evolution, DE/rand/1/bin (Storn & Price 1997). For each target x_i a mutant
+//   v = x_r1 + F (x_r2 - x_r3)            r1, r2, r3, i all different
+// is crossed with x_i binomially (each coordinate from v with probability CR, one coordinate,
+// chosen at random, always from v), and the trial replaces x_i when it is no worse. The whole
+// trial population is evaluated as one batch, then selection runs (a generational DE, as in the
+// original). A trial coordinate outside the genotype box is put halfway between the target's
+// coordinate and the violated bound (the repair of JADE/SHADE), so the box is never left and the
+// information in the direction of the move is kept.
+//
+// The paper (section 5.3) runs DE with 100 individuals for 1000 iterations so that it spends as
+// many evaluations as the PSO variants (500 x 200); F and CR are not given there and default to
+// 0.5 and 0.9, Storn & Price's usual starting point.
+
+#include "starling/optimizer.hpp"
+#include "starling/parameters.hpp"
+
+namespace starling::algorithms {
+
+class De {
+  public:
+    struct Settings {
+        std::size_t population = 100;
+        double differential_weight = 0.5;  // F
+        double crossover_rate = 0.9;       // CR
+    };
+
+    explicit De(Settings settings);
+    explicit De(const ParameterSet& parameters);
+
+    std::string name() const { return "de"; }
+    const Settings& settings() const { return settings_; }
+    void optimize(Run& run) const;
+
+    static std::vector<ParameterSpec> parameters();
+
+  private:
+    Settings settings_;
+};
+
+}  // namespace starling::algorithms

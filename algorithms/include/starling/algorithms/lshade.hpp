@@ -1,0 +1,53 @@
+#pragma once
+// L-SHADE (Tanabe & Fukunaga 2014, the CEC 2014 winner): differential evolution with
+//   current-to-pbest/1/bin   v = x_i + F (x_pbest - x_i) + F (x_r1 - x~_r2), x_pbest one of the
+//                            best max(2, round(p N)) individuals, x~_r2 from the population or
+//                            the archive of recently replaced parents (size archive_rate x N);
+//   success-history memory   H pairs (M_CR, M_F), initially 0.5; each individual draws a cell,
+//                            CR ~ N(M_CR, 0.1) clipped to [0, 1] (0 once the cell is terminal),
+//                            F ~ Cauchy(M_F, 0.1) redrawn while <= 0, cut at 1; after each
+//                            generation one cell (in turn) becomes the improvement-weighted
+//                            Lehmer mean of the successful CR and F values;
+//   linear population size reduction   N shrinks from initial_population to min_population as
+//                            the run's length is used up, dropping the worst individuals.
+// A mutant coordinate outside the genotype box is set halfway between the parent's coordinate
+// and the violated bound, as in the authors' code. Trials are evaluated as one batch per
+// generation.
+//
+// The run's length (for the size reduction) is the evaluation budget when the termination has
+// one, as in the paper; with an iteration limit T instead, generation g is the fraction g / T of
+// the run (the larger of the two when both are set); with only a time or target limit, a budget
+// of 10000 x dimension evaluations (the CEC convention) is assumed. See detail/run_length.hpp.
+//
+// Infinite costs: an improvement over an infinite parent has infinite weight; when a generation
+// has such improvements, only they share the memory update, equally (no inf / inf).
+
+#include "starling/optimizer.hpp"
+#include "starling/parameters.hpp"
+
+namespace starling::algorithms {
+
+class Lshade {
+  public:
+    struct Settings {
+        std::size_t initial_population = 0;  // 0: 18 x dimension
+        std::size_t min_population = 4;
+        std::size_t memory_size = 6;  // H
+        double archive_rate = 2.6;
+        double p_best = 0.11;
+    };
+
+    explicit Lshade(Settings settings);
+    explicit Lshade(const ParameterSet& parameters);
+
+    std::string name() const { return "lshade"; }
+    const Settings& settings() const { return settings_; }
+    void optimize(Run& run) const;
+
+    static std::vector<ParameterSpec> parameters();
+
+  private:
+    Settings settings_;
+};
+
+}  // namespace starling::algorithms

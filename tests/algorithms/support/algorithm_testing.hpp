@@ -1,0 +1,138 @@
+#pragma once
+// Small problems and helpers for the optimizer tests. The problems are defined here, not taken
+// from problems/, so these tests depend on nothing but the framework and algorithms/.
+
+#include "starling/algorithms/register.hpp"
+#include "starling/encodings/register.hpp"
+#include "starling/registry.hpp"
+#include "starling/solve.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+
+namespace starling::testing {
+
+// sum (x_i - c_i)^2 on [-5, 5]^D with the minimum (0) at c, off the box's centre by default.
+struct ShiftedSphere {
+    Bounds box;
+    Vector centre;
+
+    explicit ShiftedSphere(std::size_t dimension) : ShiftedSphere(dimension, Vector()) {}
+    ShiftedSphere(std::size_t dimension, Vector c)
+        : box(Bounds::uniform(dimension, -5.0, 5.0)), centre(std::move(c)) {
+        if (centre.size() == 0) {
+            centre.resize(Eigen::Index(dimension));
+            for (Eigen::Index i = 0; i < centre.size(); ++i)
+                centre[i] = -3.0 + 0.6 * double(i % 10);
+        }
+    }
+    std::string name() const { return "shifted-sphere"; }
+    std::size_t dimension() const { return box.size(); }
+    const Bounds& bounds() const { return box; }
+    double evaluate(std::span<const double> x) const {
+        double s = 0.0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const double d = x[i] - centre[Eigen::Index(i)];
+            s += d * d;
+        }
+        return s;
+    }
+};
+
+// +inf everywhere: every solution is infeasible.
+struct InfiniteEverywhere {
+    Bounds box;
+    explicit InfiniteEverywhere(std::size_t dimension)
+        : box(Bounds::uniform(dimension, -1.0, 1.0)) {}
+    std::string name() const { return "infinite-everywhere"; }
+    std::size_t dimension() const { return box.size(); }
+    const Bounds& bounds() const { return box; }
+    double evaluate(std::span<const double>) const {
+        return std::numeric_limits<double>::infinity();
+    }
+};
+
+// The shifted sphere, infeasible (+inf) wherever x_0 < 0: most of a random population is
+// infeasible, the optimum (x_0 = 1) is not.
+struct HalfInfeasibleSphere {
+    ShiftedSphere sphere;
+    explicit HalfInfeasibleSphere(std::size_t dimension) : sphere(dimension) {
+        sphere.centre[0] = 1.0;
+    }
+    std::string name() const { return "half-infeasible-sphere"; }
+    std::size_t dimension() const { return sphere.dimension(); }
+    const Bounds& bounds() const { return sphere.bounds(); }
+    double evaluate(std::span<const double> x) const {
+        return x[0] < 0.0 ? std::numeric_limits<double>::infinity() : sphere.evaluate(x);
+    }
+};
+
+// A toy path: `points` waypoints in [0, 10]^3 between a start and a goal; the cost is the
+// polyline's length (minimum: the straight segment, |goal - start|). Has an anchor, so chained
+// encodings build their anchored box from it.
+struct ToyPath {
+    std::size_t points = 4;
+    Bounds box = Bounds::uniform(12, 0.0, 10.0);
+    Vector start = Vector::Zero(3);
+    Vector goal = (Vector(3) << 10.0, 8.0, 4.0).finished();
+
+    std::string name() const { return "toy-path"; }
+    std::size_t dimension() const { return box.size(); }
+    const Bounds& bounds() const { return box; }
+    std::optional<ChainAnchor> anchor() const { return ChainAnchor{start, goal, 3, ""}; }
+    double straight_length() const { return (goal - start).norm(); }
+    double evaluate(std::span<const double> x) const {
+        double length = 0.0;
+        Eigen::Vector3d previous = start;
+        for (std::size_t p = 0; p <= points; ++p) {
+            const Eigen::Vector3d next = p < points
+                                             ? Eigen::Vector3d(x[3 * p], x[3 * p + 1], x[3 * p + 2])
+                                             : Eigen::Vector3d(goal);
+            length += (next - previous).norm();
+            previous = next;
+        }
+        return length;
+    }
+};
+
+inline Registry make_test_registry() {
+    Registry registry;
+    encodings::register_components(registry);
+    algorithms::register_components(registry);
+    return registry;
+}
+
+inline const Registry& test_registry() {
+    static const Registry registry = make_test_registry();
+    return registry;
+}
+
+using Overrides = std::map<std::string, ParameterValue>;
+
+inline AnyOptimizer make_algorithm(const std::string& name, const Overrides& overrides = {},
+                                   const Registry& registry = test_registry()) {
+    const AlgorithmEntry& entry = registry.algorithm(name);
+    return entry.make(resolve_parameters(entry.info, overrides, ConfigLocation{"test", name}),
+                      registry);
+}
+
+inline Termination evaluations(std::uint64_t n) {
+    return Termination{n, {}, {}, {}};
+}
+inline Termination iterations(std::uint64_t n) {
+    return Termination{{}, n, {}, {}};
+}
+
+// One run with bounds checking on: an optimizer that asks for a genotype outside the box makes
+// Run::evaluate throw, and the test fails.
+inline RunResult run_checked(const AnyProblem& problem, const AnyOptimizer& optimizer,
+                             const Termination& termination, std::uint64_t seed,
+                             const std::string& encoding = "cartesian",
+                             const Registry& registry = test_registry()) {
+    const AnyEncoding e = make_encoding(registry, encoding, problem);
+    return solve(problem, e, optimizer, termination, seed, {}, RunOptions{.check_bounds = true});
+}
+
+}  // namespace starling::testing
