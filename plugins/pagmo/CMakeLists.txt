@@ -1,0 +1,44 @@
+# pagmo: a two-way bridge to pagmo2 (Debian's libpagmo-dev). pagmo's algorithms become starling
+# optimizers (pagmo-de, pagmo-cmaes, ...), pagmo's CEC2013/CEC2014 suites become starling
+# problems (cec2014-f1 ...), and any starling problem can be handed to pagmo as a user-defined
+# problem. docs/pagmo.md describes it.
+#
+# Debian installs pagmo-config.cmake, so the package is found as `pagmo` (config mode) and the
+# imported target is Pagmo::pagmo.
+find_package(pagmo 2.18 CONFIG REQUIRED)
+
+# Vector ISA: Debian builds libpagmo for the baseline of the architecture (x86-64: SSE2, no AVX).
+# Eigen's allocation alignment (EIGEN_MAX_ALIGN_BYTES) follows the ISA flags of each translation
+# unit, and pagmo's cmaes/xnes keep Eigen matrices that are allocated inside the library and
+# freed in our code (or the reverse): with -march=native (AVX: 32-byte alignment) the two sides
+# disagree and cmaes crashes on destruction. So nothing here may add -march/-mavx flags, and a
+# build that injects them globally is refused. starling/pagmo/isa_guard.hpp checks the same thing
+# at compile time for every file that includes pagmo's headers.
+foreach(flags_variable CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO
+                       CMAKE_CXX_FLAGS_DEBUG)
+  if("${${flags_variable}}" MATCHES "-march=native|-mavx|-mtune=native")
+    message(FATAL_ERROR
+      "${flags_variable} contains a vector ISA flag ('${${flags_variable}}'). The pagmo bridge "
+      "must be compiled with the same ISA as Debian's libpagmo (baseline, no -march=native / "
+      "-mavx): Eigen's alignment would differ and pagmo's cmaes crashes on destruction.")
+  endif()
+endforeach()
+
+add_library(starling_pagmo
+  src/problem_adapter.cpp
+  src/run_problem.cpp
+  src/cec_problem.cpp
+  src/algorithm_catalogue.cpp
+  src/pagmo_optimizer.cpp
+  src/register.cpp
+)
+add_library(starling::pagmo ALIAS starling_pagmo)
+target_include_directories(starling_pagmo PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+# Pagmo::pagmo is PUBLIC: the adapter's header (a pagmo UDP) is meant to be used with pagmo.
+target_link_libraries(starling_pagmo
+  PUBLIC starling::framework Pagmo::pagmo
+  PRIVATE starling_warnings)
+
+starling_builtin_plugin(TARGET starling_pagmo REGISTER starling::pagmo_bridge::register_components)
