@@ -80,12 +80,17 @@ void SphericalChain::decode(std::span<const double> g, std::span<double> x) cons
         double px = origin_[0], py = origin_[1], pz = origin_[2];
         for (std::size_t p = 0, i = 0; p < points_; ++p, i += 3) {
             const double r = g[i], psi = g[i + 1], phi = g[i + 2];
-            const double horizontal = r * std::cos(psi);
-            const double along_x = reference ? std::sin(phi) : std::cos(phi);
-            const double along_y = reference ? std::cos(phi) : std::sin(phi);
+            // Sines and cosines of one angle side by side, so the compiler makes one sincos
+            // call of each pair (the same values, in about half the time: decoding is a large
+            // part of an SPSO evaluation).
+            const double sin_psi = std::sin(psi), cos_psi = std::cos(psi);
+            const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);
+            const double horizontal = r * cos_psi;
+            const double along_x = reference ? sin_phi : cos_phi;
+            const double along_y = reference ? cos_phi : sin_phi;
             px = std::clamp(px + horizontal * along_x, lo[i], hi[i]);
             py = std::clamp(py + horizontal * along_y, lo[i + 1], hi[i + 1]);
-            pz = std::clamp(pz + r * std::sin(psi), lo[i + 2], hi[i + 2]);
+            pz = std::clamp(pz + r * sin_psi, lo[i + 2], hi[i + 2]);
             x[i] = px;
             x[i + 1] = py;
             x[i + 2] = pz;
@@ -94,8 +99,9 @@ void SphericalChain::decode(std::span<const double> g, std::span<double> x) cons
         double px = origin_[0], py = origin_[1];
         for (std::size_t p = 0, i = 0; p < points_; ++p, i += 2) {
             const double r = g[i], phi = g[i + 1];
-            const double along_x = reference ? std::sin(phi) : std::cos(phi);
-            const double along_y = reference ? std::cos(phi) : std::sin(phi);
+            const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);
+            const double along_x = reference ? sin_phi : cos_phi;
+            const double along_y = reference ? cos_phi : sin_phi;
             px = std::clamp(px + r * along_x, lo[i], hi[i]);
             py = std::clamp(py + r * along_y, lo[i + 1], hi[i + 1]);
             x[i] = px;
