@@ -56,8 +56,10 @@ ReferenceCost::ReferenceCost(std::shared_ptr<const PathModel> model)
     if (model_->mode != CostMode::reference)
         throw Error("ReferenceCost needs a model built for reference mode");
     for (const Threat& t : model_->threats)
-        threats_.push_back({t.x, t.y, t.radius + model_->drone_size,
-                            t.radius + model_->drone_size + model_->danger_distance});
+        threats_.push_back(
+            {t.x, t.y, t.radius + model_->drone_size,
+             t.radius + model_->drone_size + model_->danger_distance,
+             (t.radius + model_->drone_size + model_->danger_distance) * (1.0 + 1e-12)});
     start_altitude_ = *model_->altitude(model_->start[0], model_->start[1], model_->start[2]);
     goal_altitude_ = *model_->altitude(model_->goal[0], model_->goal[1], model_->goal[2]);
     altitude_middle_ = (model_->altitude_max + model_->altitude_min) / 2.0;
@@ -68,6 +70,7 @@ ReferenceCost::ReferenceCost(std::shared_ptr<const PathModel> model)
     sx_.resize(n - 1);
     sy_.resize(n - 1);
     sl_.resize(n - 1);
+    box_.resize(n - 1);
     previous_nonzero_.resize(n - 1);
     next_nonzero_.resize(n - 1);
 }
@@ -77,13 +80,14 @@ double ReferenceCost::threat_cost(std::size_t points, bool stop_at_infinity) con
     double cost = 0.0;
     for (const ThreatBand& t : threats_) {
         for (std::size_t s = 0; s + 1 < points; ++s) {
-            const double ax = px_[s], ay = py_[s], bx = px_[s + 1], by = py_[s + 1];
             // The distance to the segment is at least the distance to its bounding box: a
             // threat clearly farther than the outer band costs nothing.
-            const double gap = std::max(std::max(std::min(ax, bx) - t.x, t.x - std::max(ax, bx)),
-                                        std::max(std::min(ay, by) - t.y, t.y - std::max(ay, by)));
-            if (gap > t.outer * (1.0 + 1e-12)) continue;
-            const double d = distance_to_segment(t.x, t.y, ax, ay, bx, by, sl_[s]);
+            const Box& b = box_[s];
+            const double gap = std::max(std::max(b.x_min - t.x, t.x - b.x_max),
+                                        std::max(b.y_min - t.y, t.y - b.y_max));
+            if (gap > t.reach) continue;
+            const double d =
+                distance_to_segment(t.x, t.y, px_[s], py_[s], px_[s + 1], py_[s + 1], sl_[s]);
             if (d > t.outer) continue;
             if (d < t.collision) {
                 cost = infinity;
@@ -156,13 +160,16 @@ double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdo
     double altitude_cost = 0.0;
     for (std::size_t k = 0, i = 0; k < waypoints; ++k, i += 3) {
         const double X = x[i], Y = x[i + 1], Z = x[i + 2];
-        const double column = std::round(X), row = std::round(Y);
-        if (!(column >= 1.0 && column <= max_column && row >= 1.0 && row <= max_row)) {
+        // MATLAB's round (halves away from zero) lands on [1, columns] exactly for X in
+        // [0.5, columns + 0.5); there it equals truncating X + 0.5, which is exact below 2^52
+        // or rounds only across a power of two, where both give the same integer.
+        if (!(X >= 0.5 && X < max_column + 0.5 && Y >= 0.5 && Y < max_row + 0.5)) {
             // Off the grid: the public code would fail to index H; the path is infeasible.
             if (breakdown) *breakdown = {{infinity, infinity, infinity, infinity}, infinity, false};
             return infinity;
         }
-        const float ground = heights[(std::size_t(row) - 1) * columns + std::size_t(column) - 1];
+        const auto column = std::size_t(X + 0.5), row = std::size_t(Y + 0.5);
+        const float ground = heights[(row - 1) * columns + column - 1];
         px_[k + 1] = X;
         py_[k + 1] = Y;
         pz_[k + 1] = double(float(Z) + ground);  // single precision, as MATLAB's double + single
@@ -179,6 +186,8 @@ double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdo
         sx_[s] = dx;
         sy_[s] = dy;
         sl_[s] = std::sqrt(dx * dx + dy * dy);
+        box_[s] = {std::min(px_[s], px_[s + 1]), std::max(px_[s], px_[s + 1]),
+                   std::min(py_[s], py_[s + 1]), std::max(py_[s], py_[s + 1])};
     }
 
     const double threats = threat_cost(points, breakdown == nullptr);

@@ -5,8 +5,41 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace starling::path_planning {
+
+namespace {
+
+constexpr std::size_t huge_page = std::size_t(2) << 20;
+
+// A copy of `heights` in memory aligned to 2 MiB and, on Linux, advised for transparent huge
+// pages (grids under 1 MiB keep ordinary pages).
+float* copy_to_page_friendly_memory(const std::vector<float>& heights) {
+    const std::size_t bytes = std::max<std::size_t>(heights.size(), 1) * sizeof(float);
+    const bool large = bytes >= huge_page / 2;
+    const std::size_t alignment = large ? huge_page : alignof(std::max_align_t);
+    const std::size_t rounded = (bytes + alignment - 1) / alignment * alignment;
+    void* memory = std::aligned_alloc(alignment, rounded);
+    if (!memory) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (large) madvise(memory, rounded, MADV_HUGEPAGE);  // advice only: failure is harmless
+#endif
+    std::memcpy(memory, heights.data(), heights.size() * sizeof(float));
+    return static_cast<float*>(memory);
+}
+
+}  // namespace
+
+void Terrain::Free::operator()(float* p) const {
+    std::free(p);
+}
 
 std::string to_string(TerrainKind kind) {
     switch (kind) {
@@ -25,7 +58,7 @@ Terrain::Terrain(std::size_t columns, std::size_t rows, std::vector<float> heigh
                  TerrainOrigin origin)
     : columns_(columns),
       rows_(rows),
-      heights_(std::move(heights)),
+      heights_(copy_to_page_friendly_memory(heights)),
       spacing_x_(spacing_x),
       spacing_y_(spacing_y),
       inverse_spacing_x_(1.0 / spacing_x),
@@ -38,11 +71,11 @@ Terrain::Terrain(std::size_t columns, std::size_t rows, std::vector<float> heigh
     if (columns_ < 2 || rows_ < 2)
         throw Error(fmt::format("terrain {}: needs at least 2 x 2 pixels, has {} x {}",
                                 origin_.description, columns_, rows_));
-    if (heights_.size() != columns_ * rows_)
+    if (heights.size() != columns_ * rows_)
         throw Error("terrain: height grid size does not match columns x rows");
     if (!(spacing_x_ > 0.0) || !(spacing_y_ > 0.0))
         throw Error(fmt::format("terrain {}: pixel size must be positive", origin_.description));
-    const auto [lo, hi] = std::minmax_element(heights_.begin(), heights_.end());
+    const auto [lo, hi] = std::minmax_element(heights.begin(), heights.end());
     min_height_ = *lo;
     max_height_ = *hi;
 }

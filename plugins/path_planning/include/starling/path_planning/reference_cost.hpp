@@ -33,6 +33,10 @@ class ReferenceCost {
         double x, y;
         double collision;  // R + drone size: closer is a collision
         double outer;      // R + drone size + danger distance: farther costs nothing
+        double reach;      // outer, widened by far more than rounding: a safe rejection distance
+    };
+    struct Box {
+        double x_min, x_max, y_min, y_max;
     };
     double threat_cost(std::size_t points, bool stop_at_infinity) const;
     double smoothness_cost(std::size_t points) const;
@@ -47,6 +51,7 @@ class ReferenceCost {
     mutable std::vector<double> px_, py_, pz_;
     // Per segment: horizontal components and length; nearest non-zero segment before/after.
     mutable std::vector<double> sx_, sy_, sl_;
+    mutable std::vector<Box> box_;
     mutable std::vector<int> previous_nonzero_, next_nonzero_;
 };
 

@@ -49,7 +49,7 @@ class Terrain {
     // Extent of the map frame: x in [0, width()], y in [0, depth()] (metres when metric()).
     double width() const { return double(columns_ - 1) * spacing_x_; }
     double depth() const { return double(rows_ - 1) * spacing_y_; }
-    const float* data() const { return heights_.data(); }
+    const float* data() const { return heights_.get(); }
     // 0-based column and row (row 0 north).
     float pixel(std::size_t column, std::size_t row) const {
         return heights_[row * columns_ + column];
@@ -72,7 +72,7 @@ class Terrain {
         if (r >= rows_ - 1) r = rows_ - 2;
         const double tx = fx - double(c);
         const double ty = fy - double(r);
-        const float* p = heights_.data() + r * columns_ + c;
+        const float* p = heights_.get() + r * columns_ + c;
         const double top = double(p[0]) + tx * (double(p[1]) - double(p[0]));
         const double bottom =
             double(p[columns_]) + tx * (double(p[columns_ + 1]) - double(p[columns_]));
@@ -95,7 +95,12 @@ class Terrain {
   private:
     std::size_t columns_;
     std::size_t rows_;
-    std::vector<float> heights_;
+    struct Free {
+        void operator()(float* p) const;
+    };
+    // Heights in memory the kernel may back with huge pages: every evaluation reads a DEM of a
+    // few megabytes at scattered places, and with 4 KiB pages most of those reads miss the TLB.
+    std::unique_ptr<float[], Free> heights_;
     double spacing_x_;
     double spacing_y_;
     double inverse_spacing_x_;
