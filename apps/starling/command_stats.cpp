@@ -1,14 +1,111 @@
 #include "commands.hpp"
 
+#include "starling/analysis.hpp"
+#include "starling/error.hpp"
+#include "starling/tables.hpp"
+
+#include <fmt/format.h>
+#include <boost/program_options.hpp>
+
 #include <iostream>
+
+namespace po = boost::program_options;
 
 namespace starling::cli {
 
 int command_stats(const std::vector<std::string>& args, const Registry& registry) {
-    (void)args;
-    (void)registry;
-    std::cerr << "starling stats: not built yet\n";
-    return 1;
+    (void)registry;  // statistics read only the results directory
+    po::options_description options(
+        "starling stats DIR [--reference LABEL] [--format markdown|latex|csv]");
+    options.add_options()("help,h", "show this help")(
+        "reference,r", po::value<std::string>(),
+        "the algorithm every other is tested against (default: the experiment's "
+        "statistics.reference, else its first algorithm)")(
+        "format,f", po::value<std::string>()->default_value("markdown"),
+        "markdown, latex (booktabs) or csv (one tidy table)")(
+        "table,t", po::value<std::string>()->default_value("all"),
+        "paper (Mean | Std | t-test, the paper's tables 1-3), summary, tests, friedman or all")(
+        "metric,m", po::value<std::string>(),
+        "fitness, error (fitness - the known optimum) or term:<name> (default: the "
+        "experiment's statistics.metric)")(
+        "zero-below", po::value<double>(),
+        "values below this (in absolute value) count as 0, e.g. 1e-8 for CEC errors")(
+        "alpha", po::value<double>(), "significance level (default: the experiment's, 0.05)")(
+        "decimals", po::value<int>(),
+        "digits after the decimal point (default: four significant digits); the paper: 0")(
+        "caption", po::value<std::string>(), "LaTeX caption (default: experiment name and metric)")(
+        "directory", po::value<std::string>(), "the results directory of `starling run`");
+    po::positional_options_description positional;
+    positional.add("directory", 1);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+    po::notify(vm);
+    if (vm.count("help") || !vm.count("directory")) {
+        std::cout
+            << "Statistics and tables from a results directory: per problem x algorithm\n"
+               "mean, std, median, min, max and feasible share; the paired t-test (D+ / D- /\n"
+               "N / NA, as in the paper) and the Wilcoxon signed-rank test against a\n"
+               "reference; the Friedman test over problems with Holm's post-hoc procedure.\n"
+               "See docs/experiments.md.\n\n"
+            << options << "\n";
+        return vm.count("help") ? 0 : 2;
+    }
+    const std::filesystem::path directory = vm["directory"].as<std::string>();
+    results::ReadOptions read;
+    if (vm.count("metric")) read.metric = vm["metric"].as<std::string>();
+    if (vm.count("zero-below")) read.zero_below = vm["zero-below"].as<double>();
+    const results::ResultSet set = results::read_results(directory, read);
+    if (set.torn_tail)
+        std::cerr << "starling stats: dropped a torn last line of runs.jsonl (an interrupted "
+                     "run; `starling run --resume` completes it)\n";
+
+    AnalysisOptions analysis_options;
+    if (vm.count("reference")) analysis_options.reference = vm["reference"].as<std::string>();
+    if (vm.count("alpha")) analysis_options.alpha = vm["alpha"].as<double>();
+    const Analysis analysis = analyze(set, analysis_options);
+    if (analysis.missing_runs)
+        std::cerr << fmt::format(
+            "starling stats: {} of {} runs are not in {} yet (an unfinished "
+            "experiment); the statistics use the runs present\n",
+            analysis.missing_runs, set.runs * set.problems.size() * set.algorithms.size(),
+            directory.string());
+
+    TableOptions table;
+    table.format = parse_table_format(vm["format"].as<std::string>());
+    if (vm.count("decimals")) table.decimals = vm["decimals"].as<int>();
+    const std::string name = set.manifest["experiment"].value("name", std::string("experiment"));
+    const std::string caption_base =
+        vm.count("caption")
+            ? vm["caption"].as<std::string>()
+            : fmt::format("{}: {} ({} runs each, reference {})", name, analysis.metric, set.runs,
+                          analysis.algorithms[analysis.reference]);
+    if (table.format == TableFormat::csv) {
+        std::cout << statistics_csv(analysis);
+        return 0;
+    }
+    const std::string which = vm["table"].as<std::string>();
+    if (which != "all" && which != "paper" && which != "summary" && which != "tests" &&
+        which != "friedman")
+        throw Error(
+            fmt::format("unknown --table '{}'; expected paper, summary, tests, friedman "
+                        "or all",
+                        which));
+    const bool markdown = table.format == TableFormat::markdown;
+    auto section = [&](const std::string& title, const std::string& caption,
+                       std::string (*render)(const Analysis&, const TableOptions&)) {
+        if (which != "all" && which != title) return;
+        table.caption = caption;
+        table.label = name + "-" + title;
+        if (markdown && which == "all") std::cout << "### " << caption << "\n\n";
+        std::cout << render(analysis, table) << "\n";
+    };
+    section("paper", caption_base, paper_table);
+    section("summary", caption_base + " -- summary", summary_table);
+    section("tests",
+            caption_base + " -- paired tests at alpha " + fmt::format("{}", analysis.alpha),
+            tests_table);
+    section("friedman", caption_base + " -- Friedman ranks and Holm post-hoc", friedman_table);
+    return 0;
 }
 
 }  // namespace starling::cli

@@ -7,6 +7,7 @@
 #include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <set>
 
 namespace starling {
@@ -14,8 +15,7 @@ namespace starling {
 namespace {
 
 YAML::Node load_yaml_file(const std::filesystem::path& file) {
-    if (!std::filesystem::exists(file))
-        throw ConfigError({file.string(), ""}, "file not found");
+    if (!std::filesystem::exists(file)) throw ConfigError({file.string(), ""}, "file not found");
     try {
         return YAML::LoadFile(file.string());
     } catch (const YAML::Exception& e) {
@@ -34,8 +34,8 @@ void check_keys(const YAML::Node& node, const std::set<std::string>& allowed,
     for (const auto& kv : node) {
         const std::string key = kv.first.as<std::string>();
         if (!allowed.count(key))
-            throw ConfigError(where.child(key),
-                              fmt::format("unknown key; expected one of: {}", fmt::join(allowed, ", ")));
+            throw ConfigError(where.child(key), fmt::format("unknown key; expected one of: {}",
+                                                            fmt::join(allowed, ", ")));
     }
 }
 
@@ -67,7 +67,8 @@ std::map<std::string, ParameterValue> read_parameters(const YAML::Node& node,
         const ParameterSpec* spec = info.find(key);
         if (!spec) {
             std::vector<std::string> names(reserved.begin(), reserved.end());
-            for (const auto& p : info.parameters) names.push_back(p.name);
+            for (const auto& p : info.parameters)
+                names.push_back(p.name);
             throw ConfigError(where.child(key),
                               fmt::format("'{}' has no parameter '{}'; expected one of: {}",
                                           info.name, key, fmt::join(names, ", ")));
@@ -90,7 +91,8 @@ const Entry& find_component(const std::map<std::string, Entry>& entries, const s
     auto it = entries.find(name);
     if (it == entries.end()) {
         std::vector<std::string> names;
-        for (const auto& [n, e] : entries) names.push_back(n);
+        for (const auto& [n, e] : entries)
+            names.push_back(n);
         throw ConfigError(where, fmt::format("unknown {} '{}'; known {}s: {}", kind, name, kind,
                                              fmt::join(names, ", ")));
     }
@@ -106,6 +108,68 @@ void ensure_unique_labels(const std::vector<std::string>& labels, const std::str
                               fmt::format("label '{}' is used twice; give each entry its own "
                                           "'label'",
                                           labels[i]));
+}
+
+// A whole number >= minimum, read exactly (seeds use all 64 bits, so no detour through double).
+std::uint64_t whole_number(const YAML::Node& node, const ConfigLocation& where,
+                           std::uint64_t minimum) {
+    const std::string text = scalar(node, where);
+    const std::string expected = fmt::format("expected a whole number >= {}", minimum);
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+        throw ConfigError(where, fmt::format("{}, got '{}'", expected, text));
+    std::uint64_t value = 0;
+    try {
+        std::size_t used = 0;
+        value = std::stoull(text, &used, 10);
+    } catch (const std::exception&) {
+        throw ConfigError(where, fmt::format("{} below 2^64, got '{}'", expected, text));
+    }
+    if (value < minimum) throw ConfigError(where, fmt::format("{}, got '{}'", expected, text));
+    return value;
+}
+
+StatisticsSettings parse_statistics(const YAML::Node& node, const ConfigLocation& where,
+                                    const std::vector<AlgorithmSetup>& algorithms) {
+    StatisticsSettings s;
+    s.reference = algorithms.front().label;
+    if (!node) return s;
+    require_map(node, where);
+    check_keys(node, {"reference", "alpha", "metric", "zero_below"}, where);
+    if (node["reference"]) {
+        const auto w = where.child("reference");
+        s.reference = scalar(node["reference"], w);
+        const bool known =
+            std::any_of(algorithms.begin(), algorithms.end(),
+                        [&](const AlgorithmSetup& a) { return a.label == s.reference; });
+        if (!known) {
+            std::vector<std::string> names;
+            for (const auto& a : algorithms)
+                names.push_back(a.label);
+            throw ConfigError(w, fmt::format("no algorithm is labelled '{}'; expected one of: {}",
+                                             s.reference, fmt::join(names, ", ")));
+        }
+    }
+    if (node["alpha"]) {
+        const auto w = where.child("alpha");
+        s.alpha = number<double>(node["alpha"], w, "a real in (0, 1)");
+        if (!(s.alpha > 0 && s.alpha < 1))
+            throw ConfigError(w, fmt::format("expected a real in (0, 1), got {}", s.alpha));
+    }
+    if (node["metric"]) {
+        const auto w = where.child("metric");
+        s.metric = scalar(node["metric"], w);
+        const bool term = s.metric.rfind("term:", 0) == 0 && s.metric.size() > 5;
+        if (s.metric != "fitness" && s.metric != "error" && !term)
+            throw ConfigError(
+                w, fmt::format("expected fitness, error or term:<name>, got '{}'", s.metric));
+    }
+    if (node["zero_below"]) {
+        const auto w = where.child("zero_below");
+        s.zero_below = number<double>(node["zero_below"], w, "a real >= 0");
+        if (!(*s.zero_below >= 0))
+            throw ConfigError(w, fmt::format("expected a real >= 0, got {}", *s.zero_below));
+    }
+    return s;
 }
 
 }  // namespace
@@ -158,25 +222,16 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
     require_map(root, top);
     check_keys(root,
                {"name", "description", "seed", "runs", "termination", "problems", "algorithms",
-                "plugins"},
+                "plugins", "trace_every", "statistics"},
                top);
     Experiment e;
     e.file = file;
     e.name = root["name"] ? scalar(root["name"], top.child("name")) : file.stem().string();
-    if (root["seed"]) {
-        const auto w = top.child("seed");
-        const double s = number<double>(root["seed"], w, "a whole number >= 0");
-        if (s < 0 || s != double(std::uint64_t(s)))
-            throw ConfigError(w, "expected a whole number >= 0");
-        e.seed = root["seed"].as<std::uint64_t>();
-    }
-    if (root["runs"]) {
-        const auto w = top.child("runs");
-        const double r = number<double>(root["runs"], w, "a whole number >= 1");
-        if (r < 1 || r != double(std::size_t(r)))
-            throw ConfigError(w, "expected a whole number >= 1");
-        e.runs = std::size_t(r);
-    }
+    if (root["description"]) e.description = scalar(root["description"], top.child("description"));
+    if (root["seed"]) e.seed = whole_number(root["seed"], top.child("seed"), 0);
+    if (root["runs"]) e.runs = std::size_t(whole_number(root["runs"], top.child("runs"), 1));
+    if (root["trace_every"])
+        e.trace_every = std::size_t(whole_number(root["trace_every"], top.child("trace_every"), 1));
     e.termination = root["termination"]
                         ? parse_termination(root["termination"], top.child("termination"))
                         : Termination{std::nullopt, 200, std::nullopt, std::nullopt};
@@ -195,8 +250,11 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
             find_component(registry.problems(), setup.name, "problem", where.child("name"));
         std::map<std::string, ParameterValue> given;
         if (node.IsMap()) {
-            given = read_parameters(node, entry.info, {"name", "label"}, where);
+            given = read_parameters(node, entry.info, {"name", "label", "termination"}, where);
             if (node["label"]) setup.label = scalar(node["label"], where.child("label"));
+            if (node["termination"])
+                setup.termination =
+                    parse_termination(node["termination"], where.child("termination"));
         }
         setup.parameters = resolve_parameters(entry.info, given, where);
         if (setup.label.empty())
@@ -226,9 +284,11 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
             given = read_parameters(node, entry.info, {"name", "label", "encoding", "termination"},
                                     where);
             if (node["label"]) setup.label = scalar(node["label"], where.child("label"));
-            if (node["termination"])
+            if (node["termination"]) {
                 setup.termination =
                     parse_termination(node["termination"], where.child("termination"));
+                setup.own_termination = true;
+            }
             if (node["encoding"]) {
                 const auto ew = where.child("encoding");
                 setup.encoding = component_name(node["encoding"], ew);
@@ -250,7 +310,16 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
         e.algorithms.push_back(std::move(setup));
     }
     ensure_unique_labels(labels, "algorithms", top);
+    e.statistics = parse_statistics(root["statistics"], top.child("statistics"), e.algorithms);
     return e;
+}
+
+Termination run_termination(const Experiment& experiment, const RunSpec& run) {
+    const AlgorithmSetup& algorithm = experiment.algorithms.at(run.algorithm);
+    if (algorithm.own_termination) return algorithm.termination;
+    const ProblemSetup& problem = experiment.problems.at(run.problem);
+    if (problem.termination) return *problem.termination;
+    return experiment.termination;
 }
 
 std::vector<RunSpec> expand_runs(const Experiment& experiment) {
@@ -267,8 +336,8 @@ std::vector<RunSpec> expand_runs(const Experiment& experiment) {
 
 ProblemContext problem_context(const Experiment& experiment) {
     ProblemContext c;
-    c.base_directory = experiment.file.empty() ? std::filesystem::path(".")
-                                               : experiment.file.parent_path();
+    c.base_directory =
+        experiment.file.empty() ? std::filesystem::path(".") : experiment.file.parent_path();
     if (c.base_directory.empty()) c.base_directory = ".";
     return c;
 }
@@ -294,19 +363,43 @@ nlohmann::json to_json(const Termination& t) {
 nlohmann::json to_json(const Experiment& e) {
     nlohmann::json problems = nlohmann::json::array();
     for (const auto& p : e.problems)
-        problems.push_back({{"label", p.label}, {"name", p.name}, {"parameters", to_json(p.parameters)}});
+        problems.push_back(
+            {{"label", p.label},
+             {"name", p.name},
+             {"parameters", to_json(p.parameters)},
+             {"termination", p.termination ? to_json(*p.termination) : nlohmann::json(nullptr)}});
     nlohmann::json algorithms = nlohmann::json::array();
     for (const auto& a : e.algorithms)
-        algorithms.push_back({{"label", a.label},
-                              {"name", a.name},
-                              {"parameters", to_json(a.parameters)},
-                              {"encoding", {{"name", a.encoding},
-                                            {"parameters", to_json(a.encoding_parameters)}}},
-                              {"termination", to_json(a.termination)}});
-    return {{"name", e.name},         {"file", e.file.string()},
-            {"seed", e.seed},         {"runs", e.runs},
+        algorithms.push_back(
+            {{"label", a.label},
+             {"name", a.name},
+             {"parameters", to_json(a.parameters)},
+             {"encoding", {{"name", a.encoding}, {"parameters", to_json(a.encoding_parameters)}}},
+             {"termination", to_json(a.termination)},
+             {"own_termination", a.own_termination}});
+    nlohmann::json statistics{
+        {"reference", e.statistics.reference},
+        {"alpha", e.statistics.alpha},
+        {"metric", e.statistics.metric},
+        {"zero_below", e.statistics.zero_below ? nlohmann::json(*e.statistics.zero_below)
+                                               : nlohmann::json(nullptr)}};
+    // Paths absolute, so that the same experiment reads the same from any working directory.
+    auto absolute = [](const std::filesystem::path& p) {
+        return p.empty() ? std::string() : std::filesystem::absolute(p).lexically_normal().string();
+    };
+    std::vector<std::string> plugins;
+    for (const auto& p : e.plugins)
+        plugins.push_back(absolute(p));
+    return {{"name", e.name},
+            {"description", e.description},
+            {"file", absolute(e.file)},
+            {"seed", e.seed},
+            {"runs", e.runs},
             {"termination", to_json(e.termination)},
-            {"plugins", e.plugins},   {"problems", problems},
+            {"trace_every", e.trace_every},
+            {"statistics", statistics},
+            {"plugins", plugins},
+            {"problems", problems},
             {"algorithms", algorithms}};
 }
 

@@ -1,74 +1,300 @@
 #include "starling/runner.hpp"
 
+#include "starling/error.hpp"
+#include "starling/results.hpp"
+#include "starling/statistics.hpp"
+
+#include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
 #include <algorithm>
-#include <cmath>
-#include <fstream>
+#include <atomic>
+#include <chrono>
+#include <ctime>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 namespace starling {
 
+namespace {
+
+using nlohmann::json;
+
+std::string utc_now() {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", utc);
+}
+
+// The first place two JSON values differ, as a JSON pointer ("/algorithms/0/parameters/c1").
+std::string first_difference(const json& a, const json& b) {
+    const json patch = json::diff(a, b);
+    if (patch.empty()) return "";
+    return patch.front().value("path", std::string("/"));
+}
+
+// What a results directory already holds when the runner starts.
+struct ExistingResults {
+    std::vector<json> records;
+    std::string started;
+    bool torn = false;
+};
+
+// Checks that the runner may write into dir (creating it when needed) and, on resume, that it
+// holds this experiment. Returns the original start time ("" for a new directory).
+std::string open_directory(const Experiment& experiment, const std::filesystem::path& dir,
+                           bool resume) {
+    namespace fs = std::filesystem;
+    if (fs::exists(dir) && !fs::is_directory(dir))
+        throw Error(fmt::format("{} exists and is not a directory", dir.string()));
+    const bool empty = !fs::exists(dir) || fs::is_empty(dir);
+    if (empty) {
+        fs::create_directories(dir / "problems");
+        return "";
+    }
+    if (!resume)
+        throw Error(
+            fmt::format("{} already holds results; pass --resume to finish that "
+                        "experiment there, or choose another --out",
+                        dir.string()));
+    const auto manifest_path = dir / "manifest.json";
+    if (!fs::exists(manifest_path))
+        throw Error(
+            fmt::format("cannot resume {}: it is not empty and has no manifest.json, so "
+                        "it is not a starling results directory",
+                        dir.string()));
+    const json manifest = results::read_json_file(manifest_path);
+    if (!manifest.contains("experiment") || manifest.value("format", 0) != results::format_version)
+        throw Error(fmt::format("cannot resume {}: manifest.json is not of format {}", dir.string(),
+                                results::format_version));
+    const json before = results::comparable_experiment(manifest["experiment"]);
+    const json now = results::comparable_experiment(to_json(experiment));
+    if (before != now)
+        throw Error(fmt::format(
+            "cannot resume {}: it holds another experiment (they differ at {}); run the "
+            "experiment it was started with ({}), or write to a new directory",
+            dir.string(), first_difference(before, now),
+            manifest["experiment"].value("file", std::string("unknown file"))));
+    return manifest.value("started", std::string());
+}
+
+// The finished runs in dir/runs.jsonl, checked against the run matrix; a torn last line is cut
+// off the file so that appending continues after the last whole line.
+ExistingResults load_finished_runs(const Experiment& experiment, const std::filesystem::path& dir,
+                                   const std::vector<RunSpec>& specs) {
+    namespace fs = std::filesystem;
+    ExistingResults existing;
+    const auto jsonl = dir / "runs.jsonl";
+    results::JsonlContents contents = results::read_jsonl(jsonl);
+    existing.torn = contents.torn_tail;
+    if (contents.torn_tail) fs::resize_file(jsonl, contents.valid_bytes);  // drop the torn line
+    std::vector<char> seen(specs.size(), 0);
+    for (json& r : contents.records) {
+        const auto index = r.value("index", std::uint64_t(specs.size()));
+        const bool matches =
+            index < specs.size() &&
+            r.value("problem", std::string()) == experiment.problems[specs[index].problem].label &&
+            r.value("algorithm", std::string()) ==
+                experiment.algorithms[specs[index].algorithm].label &&
+            r.value("run", std::uint64_t(-1)) == specs[index].run &&
+            r.value("seed", std::uint64_t(0)) == specs[index].seed;
+        if (!matches)
+            throw Error(
+                fmt::format("cannot resume {}: runs.jsonl has a record (index {}) that "
+                            "is not a run of this experiment",
+                            dir.string(), r.value("index", -1)));
+        if (seen[index]++)
+            throw Error(fmt::format("cannot resume {}: runs.jsonl holds run index {} twice",
+                                    dir.string(), index));
+        existing.records.push_back(std::move(r));
+    }
+    return existing;
+}
+
+}  // namespace
+
+std::size_t runner_threads(std::size_t requested, std::size_t runs) {
+    std::size_t threads = requested ? requested : std::thread::hardware_concurrency();
+    threads = std::max<std::size_t>(1, threads);
+    return std::max<std::size_t>(1, std::min(threads, runs));
+}
+
+std::filesystem::path default_output_directory(const Experiment& experiment) {
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&now, &local);
+    const std::string stem =
+        results::safe_file_stem(fmt::format("{}-{:%Y%m%d-%H%M%S}", experiment.name, local));
+    std::filesystem::path dir = std::filesystem::path("results") / stem;
+    for (int i = 2; std::filesystem::exists(dir); ++i)
+        dir = std::filesystem::path("results") / fmt::format("{}-{}", stem, i);
+    return dir;
+}
+
+RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry& registry,
+                                    const RunnerOptions& options) {
+    const auto session_start = std::chrono::steady_clock::now();
+    RunnerOutcome outcome;
+    const std::vector<RunSpec> specs = expand_runs(experiment);
+    outcome.runs_total = specs.size();
+
+    // Everything that can fail on a bad configuration happens before any run starts.
+    const ProblemContext context = problem_context(experiment);
+    std::vector<AnyProblem> prototypes;
+    for (const auto& p : experiment.problems)
+        prototypes.push_back(make_problem(registry, p, context));
+    std::vector<AnyOptimizer> optimizers;
+    for (const auto& a : experiment.algorithms)
+        optimizers.push_back(make_optimizer(registry, a));
+    for (std::size_t p = 0; p < prototypes.size(); ++p)
+        for (const auto& a : experiment.algorithms)
+            (void)make_encoding(registry, a.encoding, a.encoding_parameters, prototypes[p]);
+
+    const std::optional<std::filesystem::path>& dir = options.output_directory;
+    ExistingResults existing;
+    std::unique_ptr<results::JsonlAppender> appender;
+    if (dir) {
+        const std::string started = open_directory(experiment, *dir, options.resume);
+        // The lock is taken before the finished runs are read, so no other process can append
+        // between the reading and the writing.
+        appender = std::make_unique<results::JsonlAppender>(*dir / "runs.jsonl");
+        existing = load_finished_runs(experiment, *dir, specs);
+        existing.started = started;
+        std::filesystem::create_directories(*dir / "problems");
+        for (std::size_t p = 0; p < prototypes.size(); ++p)
+            results::write_file_atomically(
+                *dir / "problems" / results::problem_file_name(experiment.problems[p].label),
+                results::problem_description(experiment.problems[p], prototypes[p]).dump(2) + "\n");
+        if (existing.started.empty()) existing.started = utc_now();
+    }
+    outcome.runs_done_before = existing.records.size();
+    outcome.dropped_torn_line = existing.torn;
+
+    std::vector<char> finished(specs.size(), 0);
+    for (const json& r : existing.records)
+        finished[r["index"].get<std::size_t>()] = 1;
+    std::vector<RunSpec> pending;
+    for (const RunSpec& s : specs)
+        if (!finished[s.index]) pending.push_back(s);
+
+    const std::size_t threads = runner_threads(options.threads, pending.size());
+    if (dir)
+        results::write_file_atomically(
+            *dir / "manifest.json",
+            results::manifest(experiment, threads, existing.started, std::nullopt).dump(2) + "\n");
+
+    ProgressReport progress(options.log, options.progress, specs.size(), outcome.runs_done_before);
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::exception_ptr first_error;
+    std::mutex mutex;  // guards the appender, the records and first_error
+    std::vector<RunRecord> records;
+
+    auto worker = [&]() {
+        // This thread's own copies of the problems, made on first use.
+        std::vector<std::optional<AnyProblem>> problems(prototypes.size());
+        while (!failed) {
+            const std::size_t i = next++;
+            if (i >= pending.size()) return;
+            const RunSpec& spec = pending[i];
+            try {
+                auto& problem = problems[spec.problem];
+                if (!problem) {
+                    std::lock_guard lock(mutex);  // the prototype is only read, but stay simple
+                    problem = prototypes[spec.problem];
+                }
+                const AlgorithmSetup& algorithm = experiment.algorithms[spec.algorithm];
+                const AnyEncoding encoding = make_encoding(registry, algorithm.encoding,
+                                                           algorithm.encoding_parameters, *problem);
+                RunResult result =
+                    solve(*problem, encoding, optimizers[spec.algorithm],
+                          run_termination(experiment, spec), spec.seed, {}, {}, algorithm.label);
+                std::string line;
+                if (appender)
+                    line = results::run_record(experiment, spec, result, experiment.trace_every)
+                               .dump(-1, ' ', false, json::error_handler_t::replace) +
+                           "\n";
+                {
+                    std::lock_guard lock(mutex);
+                    if (appender) appender->append(line);
+                    if (options.keep_records)
+                        records.push_back({spec, experiment.problems[spec.problem].label,
+                                           algorithm.label, std::move(result)});
+                    ++outcome.runs_done_now;
+                }
+                progress.run_finished();
+            } catch (const std::exception& e) {
+                std::lock_guard lock(mutex);
+                if (!first_error)
+                    first_error = std::make_exception_ptr(
+                        Error(fmt::format("run {} ({} x {}, run {}, seed {}) failed: {}",
+                                          spec.index, experiment.problems[spec.problem].label,
+                                          experiment.algorithms[spec.algorithm].label, spec.run,
+                                          spec.seed, e.what())));
+                failed = true;
+            } catch (...) {
+                std::lock_guard lock(mutex);
+                if (!first_error) first_error = std::current_exception();
+                failed = true;
+            }
+        }
+    };
+    if (threads == 1) {
+        worker();
+    } else {
+        std::vector<std::thread> pool;
+        for (std::size_t t = 0; t < threads; ++t)
+            pool.emplace_back(worker);
+        for (auto& t : pool)
+            t.join();
+    }
+    progress.finish();
+    if (first_error) std::rethrow_exception(first_error);
+
+    if (dir) {
+        // runs.jsonl is the record of truth: runs.csv is rebuilt from it, sorted by index.
+        results::JsonlContents all = results::read_jsonl(*dir / "runs.jsonl");
+        results::write_file_atomically(*dir / "runs.csv", results::csv_from_records(all.records));
+        results::write_file_atomically(
+            *dir / "manifest.json",
+            results::manifest(experiment, threads, existing.started, utc_now()).dump(2) + "\n");
+    }
+    std::sort(records.begin(), records.end(),
+              [](const RunRecord& a, const RunRecord& b) { return a.spec.index < b.spec.index; });
+    outcome.records = std::move(records);
+    outcome.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
+    return outcome;
+}
+
 std::vector<RunRecord> run_experiment(const Experiment& experiment, const Registry& registry,
                                       const RunnerOptions& options) {
-    const ProblemContext context = problem_context(experiment);
-    std::vector<AnyProblem> problems;
-    for (const auto& p : experiment.problems) problems.push_back(make_problem(registry, p, context));
-    std::vector<AnyOptimizer> optimizers;
-    for (const auto& a : experiment.algorithms) optimizers.push_back(make_optimizer(registry, a));
-
-    std::vector<RunRecord> records;
-    const auto specs = expand_runs(experiment);
-    for (const RunSpec& spec : specs) {
-        const AlgorithmSetup& algorithm = experiment.algorithms[spec.algorithm];
-        const AnyProblem& problem = problems[spec.problem];
-        const AnyEncoding encoding =
-            make_encoding(registry, algorithm.encoding, algorithm.encoding_parameters, problem);
-        RunRecord record{spec, experiment.problems[spec.problem].label, algorithm.label,
-                         solve(problem, encoding, optimizers[spec.algorithm],
-                               algorithm.termination, spec.seed, {}, {}, algorithm.label)};
-        if (options.log)
-            fmt::print(*options.log, "[{}/{}] {} {} run {}: best {:.10g} ({} evaluations, {:.3f} s)\n",
-                       spec.index + 1, specs.size(), record.problem, record.algorithm, spec.run,
-                       record.result.best_fitness, record.result.evaluations,
-                       record.result.wall_seconds);
-        records.push_back(std::move(record));
-    }
-    if (options.output_directory) {
-        std::filesystem::create_directories(*options.output_directory);
-        std::ofstream csv(*options.output_directory / "runs.csv");
-        csv << "index,problem,algorithm,run,seed,best_fitness,feasible,evaluations,iterations,wall_seconds\n";
-        for (const auto& r : records)
-            fmt::print(csv, "{},{},{},{},{},{:.17g},{},{},{},{:.6f}\n", r.spec.index, r.problem,
-                       r.algorithm, r.spec.run, r.spec.seed, r.result.best_fitness,
-                       r.result.evaluation.feasible, r.result.evaluations, r.result.iterations,
-                       r.result.wall_seconds);
-    }
-    return records;
+    return run_experiment_matrix(experiment, registry, options).records;
 }
 
 void print_summary(std::ostream& out, const Experiment& experiment,
                    const std::vector<RunRecord>& records) {
-    fmt::print(out, "\n{:<24} {:<16} {:>14} {:>12} {:>14} {:>14} {:>5}\n", "problem", "algorithm",
-               "mean", "std", "median", "min", "runs");
+    fmt::print(out, "\n{:<24} {:<16} {:>5} {:>14} {:>12} {:>14} {:>14} {:>14} {:>8}\n", "problem",
+               "algorithm", "runs", "mean", "std", "median", "min", "max", "feasible");
     for (std::size_t p = 0; p < experiment.problems.size(); ++p) {
         for (std::size_t a = 0; a < experiment.algorithms.size(); ++a) {
             std::vector<double> v;
+            std::size_t feasible = 0;
             for (const auto& r : records)
-                if (r.spec.problem == p && r.spec.algorithm == a) v.push_back(r.result.best_fitness);
+                if (r.spec.problem == p && r.spec.algorithm == a) {
+                    v.push_back(r.result.best_fitness);
+                    feasible += r.result.evaluation.feasible ? 1 : 0;
+                }
             if (v.empty()) continue;
-            std::sort(v.begin(), v.end());
-            double mean = 0;
-            for (double x : v) mean += x;
-            mean /= double(v.size());
-            double var = 0;
-            for (double x : v) var += (x - mean) * (x - mean);
-            const double sd = v.size() > 1 ? std::sqrt(var / double(v.size() - 1)) : 0.0;
-            const double median = v.size() % 2 ? v[v.size() / 2]
-                                                : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-            fmt::print(out, "{:<24} {:<16} {:>14.6g} {:>12.4g} {:>14.6g} {:>14.6g} {:>5}\n",
-                       experiment.problems[p].label, experiment.algorithms[a].label, mean, sd,
-                       median, v.front(), v.size());
+            const stats::Summary s = stats::summarize(v);
+            fmt::print(out,
+                       "{:<24} {:<16} {:>5} {:>14.6g} {:>12.4g} {:>14.6g} {:>14.6g} {:>14.6g} "
+                       "{:>7.0f}%\n",
+                       experiment.problems[p].label, experiment.algorithms[a].label, s.n, s.mean,
+                       s.std, s.median, s.min, s.max, 100.0 * double(feasible) / double(s.n));
         }
     }
 }

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct ProblemSetup {
     std::string label;  // unique in the experiment; part of every run's seed
     std::string name;   // registered problem name
     ParameterSet parameters;
+    // The problem's own termination (e.g. a budget of 10000 x dimension), when it has one.
+    std::optional<Termination> termination;
 };
 
 struct AlgorithmSetup {
@@ -31,18 +34,30 @@ struct AlgorithmSetup {
     ParameterSet parameters;
     std::string encoding;  // registered encoding name (the algorithm's default unless chosen)
     ParameterSet encoding_parameters;
-    Termination termination;  // the experiment's, or the algorithm's own override
+    Termination termination;       // the experiment's, or the algorithm's own override
+    bool own_termination = false;  // true when the algorithm's entry sets its termination
+};
+
+// How `starling stats` reads the results unless its options say otherwise.
+struct StatisticsSettings {
+    std::string reference;           // algorithm label; the first algorithm unless chosen
+    double alpha = 0.05;             // significance level of every test
+    std::string metric = "fitness";  // "fitness", "error" (fitness - known optimum), "term:<name>"
+    std::optional<double> zero_below;  // values below this count as 0 (CEC: 1e-8 on errors)
 };
 
 struct Experiment {
     std::filesystem::path file;  // where it was read from (empty when built in code)
     std::string name;
+    std::string description;
     std::uint64_t seed = 1;
     std::size_t runs = 1;
     Termination termination;
     std::vector<std::string> plugins;  // plugin paths, resolved against the file's folder
     std::vector<ProblemSetup> problems;
     std::vector<AlgorithmSetup> algorithms;
+    std::size_t trace_every = 1;  // keep every k-th iteration of the trace (and the last)
+    StatisticsSettings statistics;
 };
 
 // One cell of the run matrix.
@@ -63,6 +78,10 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
                             const Registry& registry);
 
 std::vector<RunSpec> expand_runs(const Experiment& experiment);
+
+// The termination of one run: the algorithm's own if its entry sets one, else the problem's if
+// its entry sets one, else the experiment's. The most specific block replaces the others whole.
+Termination run_termination(const Experiment& experiment, const RunSpec& run);
 
 // The context a problem of this experiment is built in (relative paths resolve against the
 // experiment file's folder).

@@ -1,11 +1,18 @@
 #pragma once
-// Runs an experiment's matrix and collects one record per run.
+// Runs an experiment's matrix on a pool of threads and writes the results directory of
+// docs/results-format.md as it goes.
+//
+// Each run is single-threaded and works on its own copy of the problem (AnyProblem copies are
+// deep), its own encoding and its own Random seeded with the run's derived seed, so a run's
+// numbers do not depend on the number of threads or on the order runs finish in. Each finished
+// run is appended to runs.jsonl as one line, written whole and flushed, so a kill loses only the
+// runs in progress; --resume (RunnerOptions::resume) redoes exactly those.
 
 #include "starling/experiment.hpp"
+#include "starling/progress.hpp"
 #include "starling/solve.hpp"
 
 #include <filesystem>
-#include <functional>
 #include <optional>
 #include <ostream>
 
@@ -19,14 +26,49 @@ struct RunRecord {
 };
 
 struct RunnerOptions {
+    // Where to write the results directory; nothing is written when absent.
     std::optional<std::filesystem::path> output_directory;
-    std::ostream* log = nullptr;  // one line per finished run, when set
+    // Worker threads; 0 means one per hardware thread. Never more than the runs to do.
+    std::size_t threads = 0;
+    // Continue the results directory: keep its finished runs and do the others. The directory
+    // must hold the same experiment (its manifest's resolved experiment is compared). Without
+    // resume, an existing non-empty directory is an error.
+    bool resume = false;
+    // Where progress goes, and how (see progress.hpp).
+    std::ostream* log = nullptr;
+    ProgressStyle progress = ProgressStyle::lines;
+    // Keep every run's full result in memory and return it. Off for long experiments: the
+    // records are on disk in runs.jsonl.
+    bool keep_records = true;
 };
 
+struct RunnerOutcome {
+    std::vector<RunRecord> records;  // runs done in this call, by index (when keep_records)
+    std::size_t runs_total = 0;
+    std::size_t runs_done_before = 0;  // found finished in the directory (--resume)
+    std::size_t runs_done_now = 0;
+    bool dropped_torn_line = false;  // --resume found and dropped a torn last line
+    double wall_seconds = 0.0;
+};
+
+// Runs every run of the experiment that is not finished yet. Errors (a bad directory, a
+// different experiment on --resume, a run that throws) are starling::Error; runs finished
+// before an error stay on disk.
+RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry& registry,
+                                    const RunnerOptions& options);
+
+// The same, returning only the records (the first runner's interface).
 std::vector<RunRecord> run_experiment(const Experiment& experiment, const Registry& registry,
                                       const RunnerOptions& options);
 
-// Per problem x algorithm: mean, std, median, min, max of the best fitness; printed as a table.
+// The threads a runner uses for `requested` (0: all hardware threads) and `runs` runs to do.
+std::size_t runner_threads(std::size_t requested, std::size_t runs);
+
+// A results directory name for an experiment started now: results/<name>-<YYYYmmdd-HHMMSS>.
+std::filesystem::path default_output_directory(const Experiment& experiment);
+
+// Per problem x algorithm: n, mean, std, median, min, max of the best fitness and the share of
+// feasible runs; printed as a table.
 void print_summary(std::ostream& out, const Experiment& experiment,
                    const std::vector<RunRecord>& records);
 

@@ -38,12 +38,12 @@ struct Summary {
 Summary summarize(std::span<const double> values);
 
 struct TestResult {
-    std::size_t n = 0;         // pairs used (Wilcoxon: pairs with a non-zero difference)
-    double statistic = 0.0;    // t, or Wilcoxon's T = min(W+, W-); NaN when not computed
-    double p_value = 1.0;      // two-sided; NaN when not computed
+    std::size_t n = 0;       // pairs used (Wilcoxon: pairs with a non-zero difference)
+    double statistic = 0.0;  // t, or Wilcoxon's T = min(W+, W-); NaN when not computed
+    double p_value = 1.0;    // two-sided; NaN when not computed
     Significance verdict = Significance::not_applicable;
-    std::string method;        // "exact", "normal approximation", ...
-    std::string note;          // why the verdict is NA, or a remark ("all differences zero")
+    std::string method;  // "exact", "normal approximation", ...
+    std::string note;    // why the verdict is NA, or a remark ("all differences zero")
 };
 
 // Student's paired t-test of other - reference, two-sided, at level alpha.
@@ -74,16 +74,16 @@ struct HolmComparison {
 };
 
 struct FriedmanResult {
-    std::size_t problems = 0;  // N (blocks)
-    std::size_t algorithms = 0;  // k (treatments)
+    std::size_t problems = 0;           // N (blocks)
+    std::size_t algorithms = 0;         // k (treatments)
     std::vector<double> average_ranks;  // per algorithm, 1 = best
-    double statistic = 0.0;  // Friedman's chi-square, with the correction for ties
-    double p_value = 1.0;    // chi-square with k - 1 degrees of freedom
-    double iman_davenport = 0.0;  // F = (N - 1) chi2 / (N (k - 1) - chi2)
-    double iman_davenport_p = 1.0;  // F with k - 1 and (k - 1)(N - 1) degrees of freedom
-    std::size_t best = 0;           // the algorithm with the lowest average rank (the control)
-    std::vector<HolmComparison> holm;  // every other algorithm against the best, by p-value
-    std::string note;                  // set when the test could not be computed
+    double statistic = 0.0;             // Friedman's chi-square, with the correction for ties
+    double p_value = 1.0;               // chi-square with k - 1 degrees of freedom
+    double iman_davenport = 0.0;        // F = (N - 1) chi2 / (N (k - 1) - chi2)
+    double iman_davenport_p = 1.0;      // F with k - 1 and (k - 1)(N - 1) degrees of freedom
+    std::size_t best = 0;               // the algorithm with the lowest average rank (the control)
+    std::vector<HolmComparison> holm;   // every other algorithm against the best, by p-value
+    std::string note;                   // set when the test could not be computed
 };
 
 // values[problem][algorithm]: one number per problem and algorithm (the mean result, say).

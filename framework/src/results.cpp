@@ -1,0 +1,432 @@
+#include "starling/results.hpp"
+
+#include "starling/error.hpp"
+#include "starling/version.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace starling::results {
+
+namespace {
+
+using nlohmann::json;
+
+json number_or_null(double x) {
+    return std::isfinite(x) ? json(x) : json(nullptr);
+}
+
+json numbers(const Vector& v) {
+    json a = json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        a.push_back(number_or_null(v[i]));
+    return a;
+}
+
+std::string system_error(const std::string& what, const std::filesystem::path& path) {
+    return fmt::format("{} {}: {}", what, path.string(), std::strerror(errno));
+}
+
+// Shortest text that reads back as the same double; "inf" for infinities (docs/results-format.md).
+std::string csv_number(const json& value) {
+    if (value.is_null()) return "inf";
+    if (value.is_number_float()) {
+        const double x = value.get<double>();
+        if (std::isnan(x)) return "nan";
+        if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+        return fmt::format("{}", x);
+    }
+    if (value.is_number_unsigned()) return fmt::format("{}", value.get<std::uint64_t>());
+    if (value.is_number_integer()) return fmt::format("{}", value.get<std::int64_t>());
+    if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
+    if (value.is_string()) return value.get<std::string>();
+    return value.dump();
+}
+
+// RFC 4180: quote a field that holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (char c : text) {
+        if (c == '"') quoted += '"';
+        quoted += c;
+    }
+    return quoted + "\"";
+}
+
+std::string hostname() {
+    char name[256] = {};
+    if (gethostname(name, sizeof name - 1) != 0) return "unknown";
+    return name;
+}
+
+std::string operating_system() {
+    utsname u{};
+    if (uname(&u) != 0) return "unknown";
+    return fmt::format("{} {} {}", u.sysname, u.release, u.machine);
+}
+
+const json& member(const json& object, const char* key, const std::filesystem::path& file) {
+    if (!object.is_object() || !object.contains(key))
+        throw Error(fmt::format("{}: missing key '{}'", file.string(), key));
+    return object.at(key);
+}
+
+}  // namespace
+
+json run_record(const Experiment& experiment, const RunSpec& spec, const RunResult& result,
+                std::size_t trace_every) {
+    const AlgorithmSetup& algorithm = experiment.algorithms.at(spec.algorithm);
+    json terms = json::object();
+    for (const CostTerm& t : result.evaluation.terms)
+        terms[t.name] = number_or_null(t.value);
+    json iteration = json::array(), evaluations = json::array(), best = json::array();
+    const std::size_t every = std::max<std::size_t>(1, trace_every);
+    for (std::size_t i = 0; i < result.trace.size(); ++i) {
+        const TracePoint& p = result.trace[i];
+        if (p.iteration % every != 0 && i + 1 != result.trace.size()) continue;
+        iteration.push_back(p.iteration);
+        evaluations.push_back(p.evaluations);
+        best.push_back(number_or_null(p.best_fitness));
+    }
+    json record;
+    record["index"] = spec.index;
+    record["problem"] = experiment.problems.at(spec.problem).label;
+    record["algorithm"] = algorithm.label;
+    record["algorithm_name"] = algorithm.name;
+    record["encoding"] = algorithm.encoding;
+    record["run"] = spec.run;
+    record["seed"] = spec.seed;
+    record["best_fitness"] = number_or_null(result.best_fitness);
+    record["feasible"] = result.evaluation.feasible;
+    record["terms"] = terms;
+    record["solution"] = result.solution;
+    record["genotype"] = numbers(result.best_genotype);
+    record["decision"] = numbers(result.best_decision);
+    record["trace"] = {{"iteration", iteration}, {"evaluations", evaluations}, {"best", best}};
+    record["evaluations"] = result.evaluations;
+    record["iterations"] = result.iterations;
+    record["stop_reason"] = to_string(result.stop_reason);
+    record["wall_seconds"] = result.wall_seconds;
+    return record;
+}
+
+std::string csv_from_records(std::vector<json> records) {
+    std::sort(records.begin(), records.end(), [](const json& a, const json& b) {
+        return a.at("index").get<std::uint64_t>() < b.at("index").get<std::uint64_t>();
+    });
+    std::set<std::string> term_names;  // sorted by name
+    for (const json& r : records)
+        if (r.contains("terms") && r["terms"].is_object())
+            for (const auto& [name, value] : r["terms"].items())
+                term_names.insert(name);
+
+    static const char* columns[] = {"index",       "problem",     "algorithm",  "algorithm_name",
+                                    "encoding",    "run",         "seed",       "best_fitness",
+                                    "feasible",    "evaluations", "iterations", "stop_reason",
+                                    "wall_seconds"};
+    std::string out;
+    for (std::size_t i = 0; i < std::size(columns); ++i) {
+        if (i) out += ',';
+        out += columns[i];
+    }
+    for (const auto& name : term_names) {
+        out += ',';
+        out += csv_field("term_" + name);
+    }
+    out += "\n";
+    for (const json& r : records) {
+        for (std::size_t i = 0; i < std::size(columns); ++i) {
+            if (i) out += ",";
+            out += csv_field(csv_number(r.at(columns[i])));
+        }
+        for (const auto& name : term_names) {
+            out += ",";
+            if (r["terms"].is_object() && r["terms"].contains(name))
+                out += csv_number(r["terms"][name]);
+        }
+        out += "\n";
+    }
+    return out;
+}
+
+json manifest(const Experiment& experiment, std::size_t threads, const std::string& started,
+              const std::optional<std::string>& finished) {
+    return {
+        {"format", format_version},
+        {"starling", {{"version", version()}, {"commit", git_commit()}, {"compiler", compiler()}}},
+        {"machine",
+         {{"hostname", hostname()},
+          {"cores", std::thread::hardware_concurrency()},
+          {"os", operating_system()}}},
+        {"started", started},
+        {"finished", finished ? json(*finished) : json(nullptr)},
+        {"threads", threads},
+        {"runs_total", expand_runs(experiment).size()},
+        {"experiment", to_json(experiment)}};
+}
+
+json problem_description(const ProblemSetup& setup, const AnyProblem& problem) {
+    json optimum = nullptr;
+    if (const auto known = problem.known_optimum()) {
+        optimum = {{"value", number_or_null(known->value)}, {"location", nullptr}};
+        if (known->location) optimum["location"] = numbers(*known->location);
+    }
+    return {{"label", setup.label},
+            {"name", setup.name},
+            {"parameters", to_json(setup.parameters)},
+            {"dimension", problem.dimension()},
+            {"known_optimum", optimum},
+            {"metadata", problem.metadata()}};
+}
+
+std::string problem_file_name(const std::string& label) {
+    return safe_file_stem(label) + ".json";
+}
+
+std::string safe_file_stem(const std::string& label) {
+    std::string name = label;
+    for (char& c : name) {
+        const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                          (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '+' || c == '-';
+        if (!safe) c = '_';
+    }
+    if (name.empty() || name == "." || name == "..") name = "_" + name;
+    return name;
+}
+
+json comparable_experiment(json experiment) {
+    if (experiment.is_object()) experiment.erase("file");
+    return experiment;
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+    const std::filesystem::path temporary = path.string() + ".tmp";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        if (!out) throw Error(system_error("cannot write", temporary));
+        out << text;
+        out.flush();
+        if (!out) throw Error(system_error("cannot write", temporary));
+    }
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec)
+        throw Error(fmt::format("cannot rename {} to {}: {}", temporary.string(), path.string(),
+                                ec.message()));
+}
+
+JsonlAppender::JsonlAppender(const std::filesystem::path& path) : path_(path) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw Error(system_error("cannot open", path));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        ::close(fd_);
+        fd_ = -1;
+        throw Error(fmt::format("{} is being written by another starling process", path.string()));
+    }
+}
+
+JsonlAppender::~JsonlAppender() {
+    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+}
+
+void JsonlAppender::append(const std::string& line) {
+    if (line.empty() || line.back() != '\n' || line.find('\n') != line.size() - 1)
+        throw Error("runs.jsonl: a record must be one line ending in a newline");
+    // One write() for the whole line; a regular file takes it whole unless the disk is full or
+    // a signal interrupts, and then the rest follows (a kill in between leaves a torn line,
+    // which the reader drops).
+    std::size_t written = 0;
+    while (written < line.size()) {
+        const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            throw Error(system_error("cannot write", path_));
+        }
+        written += std::size_t(n);
+    }
+    if (::fdatasync(fd_) != 0) throw Error(system_error("cannot flush", path_));
+}
+
+JsonlContents read_jsonl(const std::filesystem::path& path) {
+    JsonlContents contents;
+    if (!std::filesystem::exists(path)) return contents;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(system_error("cannot read", path));
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+
+    std::size_t start = 0, line_number = 0;
+    while (start < text.size()) {
+        ++line_number;
+        const std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) {  // no newline: the write was cut short
+            contents.torn_tail = true;
+            break;
+        }
+        const std::string line = text.substr(start, end - start);
+        const bool last = end + 1 >= text.size();
+        if (line.find_first_not_of(" \t\r") != std::string::npos) {
+            json record = json::parse(line, nullptr, false);
+            if (record.is_discarded() || !record.is_object()) {
+                if (last) {
+                    contents.torn_tail = true;
+                    break;
+                }
+                throw Error(
+                    fmt::format("{}: line {} is not a JSON record (the file is damaged; "
+                                "a torn line can only be the last one)",
+                                path.string(), line_number));
+            }
+            contents.records.push_back(std::move(record));
+        }
+        start = end + 1;
+        contents.valid_bytes = start;
+    }
+    return contents;
+}
+
+json read_json_file(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(fmt::format("cannot read {}", path.string()));
+    json j = json::parse(in, nullptr, false);
+    if (j.is_discarded()) throw Error(fmt::format("{} is not valid JSON", path.string()));
+    return j;
+}
+
+std::vector<double> ResultSet::sample(std::size_t problem, std::size_t algorithm) const {
+    std::vector<double> v;
+    for (std::size_t r = 0; r < runs; ++r)
+        if (present[problem][algorithm][r]) v.push_back(values[problem][algorithm][r]);
+    return v;
+}
+
+void ResultSet::paired(std::size_t problem, std::size_t a, std::size_t b, std::vector<double>& va,
+                       std::vector<double>& vb) const {
+    va.clear();
+    vb.clear();
+    for (std::size_t r = 0; r < runs; ++r)
+        if (present[problem][a][r] && present[problem][b][r]) {
+            va.push_back(values[problem][a][r]);
+            vb.push_back(values[problem][b][r]);
+        }
+}
+
+std::size_t ResultSet::algorithm_index(const std::string& label) const {
+    for (std::size_t a = 0; a < algorithms.size(); ++a)
+        if (algorithms[a] == label) return a;
+    throw Error(fmt::format("no algorithm is labelled '{}' in {}; the algorithms are: {}", label,
+                            directory.string(), fmt::format("{}", fmt::join(algorithms, ", "))));
+}
+
+ResultSet read_results(const std::filesystem::path& directory, const ReadOptions& options) {
+    ResultSet set;
+    set.directory = directory;
+    const auto manifest_path = directory / "manifest.json";
+    if (!std::filesystem::exists(manifest_path))
+        throw Error(
+            fmt::format("{} is not a results directory (no manifest.json)", directory.string()));
+    set.manifest = read_json_file(manifest_path);
+    const json& experiment = member(set.manifest, "experiment", manifest_path);
+    for (const json& p : member(experiment, "problems", manifest_path))
+        set.problems.push_back(member(p, "label", manifest_path).get<std::string>());
+    for (const json& a : member(experiment, "algorithms", manifest_path))
+        set.algorithms.push_back(member(a, "label", manifest_path).get<std::string>());
+    set.runs = member(experiment, "runs", manifest_path).get<std::size_t>();
+
+    const json statistics = experiment.value("statistics", json::object());
+    set.metric =
+        options.metric ? *options.metric : statistics.value("metric", std::string("fitness"));
+    std::optional<double> zero_below = options.zero_below;
+    if (!zero_below && statistics.contains("zero_below") && statistics["zero_below"].is_number())
+        zero_below = statistics["zero_below"].get<double>();
+
+    std::string term;
+    if (set.metric.rfind("term:", 0) == 0)
+        term = set.metric.substr(5);
+    else if (set.metric != "fitness" && set.metric != "error")
+        throw Error(
+            fmt::format("unknown metric '{}'; expected fitness, error or term:<name>", set.metric));
+    std::vector<double> optimum(set.problems.size(), 0.0);
+    if (set.metric == "error") {
+        for (std::size_t p = 0; p < set.problems.size(); ++p) {
+            const auto file = directory / "problems" / problem_file_name(set.problems[p]);
+            const json description = read_json_file(file);
+            const json known = description.value("known_optimum", json(nullptr));
+            if (!known.is_object() || !known["value"].is_number())
+                throw Error(
+                    fmt::format("problem '{}' has no known optimum ({}), so it has no "
+                                "error; use --metric fitness",
+                                set.problems[p], file.string()));
+            optimum[p] = known["value"].get<double>();
+        }
+    }
+
+    const auto shape = [&](auto fill) {
+        using T = decltype(fill);
+        return std::vector<std::vector<std::vector<T>>>(
+            set.problems.size(),
+            std::vector<std::vector<T>>(set.algorithms.size(), std::vector<T>(set.runs, fill)));
+    };
+    set.values = shape(0.0);
+    set.feasible = shape(char(0));
+    set.present = shape(char(0));
+
+    std::map<std::string, std::size_t> problem_index, algorithm_index;
+    for (std::size_t p = 0; p < set.problems.size(); ++p)
+        problem_index[set.problems[p]] = p;
+    for (std::size_t a = 0; a < set.algorithms.size(); ++a)
+        algorithm_index[set.algorithms[a]] = a;
+
+    const auto jsonl_path = directory / "runs.jsonl";
+    JsonlContents contents = read_jsonl(jsonl_path);
+    set.torn_tail = contents.torn_tail;
+    for (const json& r : contents.records) {
+        const auto p = problem_index.find(member(r, "problem", jsonl_path).get<std::string>());
+        const auto a = algorithm_index.find(member(r, "algorithm", jsonl_path).get<std::string>());
+        const auto run = member(r, "run", jsonl_path).get<std::size_t>();
+        if (p == problem_index.end() || a == algorithm_index.end() || run >= set.runs)
+            throw Error(fmt::format("{}: record {} is not part of the experiment in manifest.json",
+                                    jsonl_path.string(), r.value("index", -1)));
+        double value = std::numeric_limits<double>::infinity();
+        const json* source = &r.at("best_fitness");
+        if (!term.empty()) {
+            const json& terms = member(r, "terms", jsonl_path);
+            if (!terms.is_object() || !terms.contains(term))
+                throw Error(fmt::format("{}: record {} has no cost term '{}'", jsonl_path.string(),
+                                        r.value("index", -1), term));
+            source = &terms.at(term);
+        }
+        if (source->is_number()) value = source->get<double>();
+        if (set.metric == "error") value -= optimum[p->second];
+        if (zero_below && std::abs(value) < *zero_below) value = 0.0;
+        auto& present = set.present[p->second][a->second][run];
+        if (present)
+            throw Error(fmt::format("{}: run {} of {} x {} appears twice", jsonl_path.string(), run,
+                                    p->first, a->first));
+        present = 1;
+        set.values[p->second][a->second][run] = value;
+        set.feasible[p->second][a->second][run] = r.value("feasible", false) ? 1 : 0;
+        ++set.records;
+    }
+    return set;
+}
+
+}  // namespace starling::results
