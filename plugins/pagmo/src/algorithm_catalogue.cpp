@@ -315,10 +315,11 @@ std::vector<AlgorithmRecipe> build_catalogue() {
                            "less"),
             real_parameter("xtol", 1e-6, 0.0, 1e300,
                            "converged when every individual is closer than this to the best"),
-            boolean_parameter("force_bounds", false,
-                              "clamp samples into the box inside pagmo (pagmo warns it hurts "
-                              "performance); otherwise out-of-box samples are evaluated at "
-                              "their projection"),
+            boolean_parameter("force_bounds", true,
+                              "clamp samples into the box inside pagmo; false: pagmo keeps "
+                              "out-of-box samples and the bridge evaluates their projection, "
+                              "where the flat fitness beyond the boundary can trap the mean "
+                              "outside the box (docs/pagmo.md)"),
             boolean_parameter("restart", true,
                               "on convergence start again from a new random population (false: "
                               "end the run)"),
@@ -356,9 +357,9 @@ std::vector<AlgorithmRecipe> build_catalogue() {
                            "less"),
             real_parameter("xtol", 1e-6, 0.0, 1e300,
                            "converged when every individual is closer than this to the best"),
-            boolean_parameter("force_bounds", false,
-                              "clamp samples into the box inside pagmo; otherwise out-of-box "
-                              "samples are evaluated at their projection"),
+            boolean_parameter("force_bounds", true,
+                              "clamp samples into the box inside pagmo; false: out-of-box "
+                              "samples are evaluated at their projection (docs/pagmo.md)"),
             boolean_parameter("restart", true,
                               "on convergence start again from a new random population (false: "
                               "end the run)"),
