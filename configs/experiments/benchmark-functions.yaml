@@ -1,0 +1,57 @@
+# The classic benchmark functions in the CEC protocol's terms: each function shifted (its
+# optimum moved to a random point drawn from shift_seed), D = 10 and 30, a budget of
+# 10000 x D evaluations, 51 runs, and the error f(x) - f* with errors below 1e-8 counted as 0.
+# SPSO appears in both spherical encodings: the spherical chain (the paper's SPSO; with no
+# start and goal the chain of 3-d points starts at the centre of the box, see
+# framework/include/starling/encodings/spherical_chain.hpp) and one hyperspherical vector
+# (r, theta_1..theta_{D-1}) about the box's centre.
+#   starling run configs/experiments/benchmark-functions.yaml --out results/benchmark-functions
+#   starling stats results/benchmark-functions        (metric error, zero below 1e-8: see below)
+name: benchmark-functions
+description: shifted classic functions, D = 10 and 30, 10000 x D evaluations, 51 runs
+seed: 2014
+runs: 51
+# Thousands of iterations per run: keep every 10th of the trace (and the last).
+trace_every: 10
+# Never used (each problem sets its budget), but an experiment needs one.
+termination: {evaluations: 100000}
+statistics: {reference: spso-chain, metric: error, zero_below: 1e-8}
+problems:
+  # D = 10: 100000 evaluations
+  - {name: sphere, label: sphere-10, dimension: 10, shift: random, shift_seed: 1, termination: &d10 {evaluations: 100000}}
+  - {name: ellipsoid, label: ellipsoid-10, dimension: 10, shift: random, shift_seed: 2, termination: *d10}
+  - {name: rosenbrock, label: rosenbrock-10, dimension: 10, shift: random, shift_seed: 3, termination: *d10}
+  - {name: rastrigin, label: rastrigin-10, dimension: 10, shift: random, shift_seed: 4, termination: *d10}
+  - {name: ackley, label: ackley-10, dimension: 10, shift: random, shift_seed: 5, termination: *d10}
+  - {name: griewank, label: griewank-10, dimension: 10, shift: random, shift_seed: 6, termination: *d10}
+  - {name: schwefel, label: schwefel-10, dimension: 10, shift: random, shift_seed: 7, termination: *d10}
+  - {name: levy, label: levy-10, dimension: 10, shift: random, shift_seed: 8, termination: *d10}
+  - {name: zakharov, label: zakharov-10, dimension: 10, shift: random, shift_seed: 9, termination: *d10}
+  - {name: styblinski-tang, label: styblinski-tang-10, dimension: 10, shift: random, shift_seed: 10, termination: *d10}
+  # D = 30: 300000 evaluations
+  - {name: sphere, label: sphere-30, dimension: 30, shift: random, shift_seed: 1, termination: &d30 {evaluations: 300000}}
+  - {name: ellipsoid, label: ellipsoid-30, dimension: 30, shift: random, shift_seed: 2, termination: *d30}
+  - {name: rosenbrock, label: rosenbrock-30, dimension: 30, shift: random, shift_seed: 3, termination: *d30}
+  - {name: rastrigin, label: rastrigin-30, dimension: 30, shift: random, shift_seed: 4, termination: *d30}
+  - {name: ackley, label: ackley-30, dimension: 30, shift: random, shift_seed: 5, termination: *d30}
+  - {name: griewank, label: griewank-30, dimension: 30, shift: random, shift_seed: 6, termination: *d30}
+  - {name: schwefel, label: schwefel-30, dimension: 30, shift: random, shift_seed: 7, termination: *d30}
+  - {name: levy, label: levy-30, dimension: 30, shift: random, shift_seed: 8, termination: *d30}
+  - {name: zakharov, label: zakharov-30, dimension: 30, shift: random, shift_seed: 9, termination: *d30}
+  - {name: styblinski-tang, label: styblinski-tang-30, dimension: 30, shift: random, shift_seed: 10, termination: *d30}
+algorithms:
+  - {name: spso, label: spso-chain, population: 50, encoding: spherical-chain}
+  - {name: spso, label: spso-hyper, population: 50, encoding: hyperspherical}
+  - {name: pso, population: 50}
+  - {name: theta-pso, population: 50}
+  - {name: qpso, population: 50}
+  - {name: de, population: 100}
+  - {name: cmaes, restarts: ipop}
+  - {name: lshade}
+# CEC 2014 through the pagmo bridge (plugins/pagmo: cec2014-f1 .. cec2014-f30, pagmo's
+# official shift and rotation data, f* = 100 x the function's number; D in 2, 10, 20, 30, 50,
+# 100). To run them too, add entries like these to `problems:` above (the metric is the error
+# against each function's known optimum, as for the classic functions):
+#  - {name: cec2014-f1, label: cec2014-f1-10, dimension: 10, termination: *d10}
+#  - {name: cec2014-f2, label: cec2014-f2-10, dimension: 10, termination: *d10}
+#  - {name: cec2014-f1, label: cec2014-f1-30, dimension: 30, termination: *d30}

@@ -1,0 +1,55 @@
+#!/bin/sh
+# Regenerates the paper's tables 1-3 (Phung & Ha 2021): runs the three experiments of
+# configs/experiments/paper-table{1,2,3}.yaml, prints each table in the paper's layout
+# (Markdown and LaTeX), and makes the report when `starling report` is available.
+#
+#   tools/reproduce-paper.sh [OUT] [THREADS]
+#
+# OUT defaults to results/paper, THREADS to all cores. STARLING may name the executable
+# (default: build/release/bin/starling, else `starling` on the PATH). Interrupted? Run the same
+# command again: every experiment continues with --resume and redoes only unfinished runs.
+# Time and machine go to OUT/timing.md for docs/reproduction.md.
+set -eu
+
+here=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-results/paper}
+threads=${2:-0}
+if [ -z "${STARLING:-}" ]; then
+    if [ -x "$here/build/release/bin/starling" ]; then STARLING="$here/build/release/bin/starling"
+    else STARLING=starling; fi
+fi
+mkdir -p "$out"
+timing="$out/timing.md"
+{
+    echo "# Reproduction of tables 1-3"
+    echo
+    echo "- starling: $("$STARLING" --version)"
+    echo "- machine: $(uname -srm), $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //')"
+    echo "- threads: ${threads} (0 = all cores)"
+    echo "- started: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+    echo
+} > "$timing"
+
+for table in 1 2 3; do
+    dir="$out/table$table"
+    start=$(date +%s)
+    "$STARLING" run "$here/configs/experiments/paper-table$table.yaml" --out "$dir" \
+        --threads "$threads" --resume
+    end=$(date +%s)
+    echo "- table $table: $((end - start)) s this session (runs done earlier in $dir not counted)" >> "$timing"
+    "$STARLING" stats "$dir" --table paper --decimals 0 > "$out/table$table.md"
+    "$STARLING" stats "$dir" --table paper --decimals 0 --format latex \
+        --caption "Fitness values, table $table of Phung and Ha (2021), reproduced" > "$out/table$table.tex"
+    "$STARLING" stats "$dir" > "$out/table$table-statistics.md"
+    echo
+    echo "== table $table ($dir) =="
+    cat "$out/table$table.md"
+done
+echo "- finished: $(date -u +%Y-%m-%dT%H:%M:%SZ)" >> "$timing"
+
+if "$STARLING" report --help > /dev/null 2>&1; then
+    for table in 1 2 3; do "$STARLING" report "$out/table$table" --quiet || true; done
+fi
+echo
+echo "tables: $out/table{1,2,3}.md and .tex; full statistics: $out/table*-statistics.md;"
+echo "timing: $timing"
