@@ -1,0 +1,157 @@
+// The safe cost on hand-built cases whose answers are known: a ridge between two waypoints, a
+// pass through the danger zone at a known distance, the altitude band, smoothness.
+
+#include "path_planning_support.hpp"
+
+#include "starling/path_planning/safe_cost.hpp"
+#include "starling/path_planning/uav_path_problem.hpp"
+
+#include <cmath>
+#include <limits>
+
+using namespace starling;
+using namespace starling::path_planning;
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+// A 1000 m x 1000 m map of 10 m pixels, flat at 0 m, with an optional north-south ridge at
+// x = 500 m (pixel column 50) of the given height.
+std::shared_ptr<const Terrain> test_terrain(double ridge_height) {
+    const std::size_t n = 101;
+    std::vector<float> heights(n * n, 0.0f);
+    for (std::size_t r = 0; r < n; ++r)
+        for (std::size_t c = 49; c <= 51; ++c) heights[r * n + c] = float(ridge_height);
+    TerrainOrigin origin;
+    origin.description = "test terrain";
+    return std::make_shared<const Terrain>(n, n, std::move(heights), 10.0, 10.0, true,
+                                           Georeference{}, origin);
+}
+
+// A safe-mode model with `nodes` points from (100, 500) to (900, 500), 150 m above ground.
+std::shared_ptr<PathModel> test_model(std::size_t nodes, double ridge_height = 0.0) {
+    auto m = std::make_shared<PathModel>();
+    m->mode = CostMode::safe;
+    m->terrain = test_terrain(ridge_height);
+    m->scenario_name = "hand-built";
+    m->nodes = nodes;
+    m->start = {100.0, 500.0, 150.0};
+    m->goal = {900.0, 500.0, 150.0};
+    m->x_min = 0.0;
+    m->x_max = 1000.0;
+    m->y_min = 0.0;
+    m->y_max = 1000.0;
+    m->altitude_min = 100.0;
+    m->altitude_max = 200.0;
+    m->drone_size = 1.0;
+    m->danger_distance = 10.0;
+    m->weights = {5.0, 1.0, 10.0, 1.0};
+    m->turn_threshold = 0.0;
+    m->climb_threshold = 0.0;
+    m->ground_clearance = 1.0;
+    return m;
+}
+
+CostBreakdown cost_of(const std::shared_ptr<PathModel>& model, std::vector<double> x) {
+    const UavPathProblem problem(model);
+    const CostBreakdown b = problem.breakdown(x);
+    CHECK(problem.evaluate(x) == b.total);  // the fast path agrees
+    return b;
+}
+
+}  // namespace
+
+TEST_CASE("a segment between two high waypoints that clips a ridge is infeasible",
+          "[path_planning][safe]") {
+    // Waypoints 200 m above flat ground on either side of the ridge; the straight segment
+    // between them is at 200 m altitude where the ridge stands 300 m high.
+    const std::vector<double> over_the_ridge{400.0, 500.0, 200.0, 600.0, 500.0, 200.0};
+    const CostBreakdown clipped = cost_of(test_model(4, 300.0), over_the_ridge);
+    CHECK_FALSE(clipped.feasible);
+    CHECK(clipped.terms[2] == infinity);  // F3: terrain clearance along the segment
+    CHECK(clipped.total == infinity);
+    CHECK(std::isfinite(clipped.terms[0]));  // the other terms are still reported
+
+    // The same path over a 150 m ridge clears it by 50 m.
+    const CostBreakdown cleared = cost_of(test_model(4, 150.0), over_the_ridge);
+    CHECK(cleared.feasible);
+    CHECK(cleared.terms[2] == Approx(2 * 50.0));  // |200 - 150| at both waypoints
+    // Reference mode, which only looks at the path's points, would not see this ridge: the
+    // waypoints themselves are over flat ground, so the check must be along the segment.
+}
+
+TEST_CASE("a segment in the danger zone at distance d costs S + D + R - d",
+          "[path_planning][safe]") {
+    // One waypoint, on the straight line start-goal (y = 500); a threat of radius 20 centred
+    // 25 m off that line, above the middle of the second segment.
+    auto m = test_model(3);
+    m->threats.push_back({700.0, 525.0, 20.0, std::nullopt, std::nullopt});
+    const std::vector<double> x{500.0, 500.0, 150.0};
+    const CostBreakdown b = cost_of(m, x);
+    CHECK(b.feasible);
+    // S + D + R - d = 10 + 1 + 20 - 25.
+    CHECK(b.terms[1] == Approx(6.0).margin(1e-12));
+    CHECK(b.terms[0] == Approx(800.0));
+    CHECK(b.terms[3] == Approx(0.0).margin(1e-12));  // straight and level: no turn, no climb
+    CHECK(b.total == Approx(5 * 800.0 + 6.0 + 10 * 0.0));
+
+    SECTION("closer than R + D is a collision") {
+        m->threats[0].y = 520.5;
+        CHECK(cost_of(m, x).terms[1] == infinity);
+    }
+    SECTION("farther than S + D + R costs nothing") {
+        m->threats[0].y = 531.5;
+        CHECK(cost_of(m, x).terms[1] == 0.0);
+    }
+    SECTION("a threat whose top is below the path by more than S + D costs nothing") {
+        m->threats[0].y = 500.0;  // right under the path
+        m->threats[0].height = 100.0;
+        m->threats[0].top = 100.0;  // flat ground at 0 m; the path flies at 150 m
+        CHECK(cost_of(m, x).terms[1] == 0.0);
+    }
+    SECTION("passing over a top within the danger distance costs by the vertical clearance") {
+        m->threats[0].y = 500.0;
+        m->threats[0].top = 145.0;  // 5 m under the path: clearance c = 5, cost S + D - c
+        CHECK(cost_of(m, x).terms[1] == Approx(6.0).margin(1e-6));
+    }
+}
+
+TEST_CASE("waypoints outside [h_min, h_max] are infeasible", "[path_planning][safe]") {
+    auto m = test_model(3);
+    CHECK(cost_of(m, {500.0, 500.0, 200.0}).feasible);
+    const CostBreakdown high = cost_of(m, {500.0, 500.0, 200.5});
+    CHECK_FALSE(high.feasible);
+    CHECK(high.terms[2] == infinity);
+    CHECK_FALSE(cost_of(m, {500.0, 500.0, 99.0}).feasible);
+    CHECK_FALSE(cost_of(m, {1000.5, 500.0, 150.0}).feasible);  // off the map
+}
+
+TEST_CASE("smoothness adds turning angles and changes of climb angle, in degrees",
+          "[path_planning][safe]") {
+    auto m = test_model(3);
+    m->goal = {500.0, 900.0, 150.0};
+    // Start (100, 500) -> (500, 500) -> goal (500, 900): a 90 degree turn, level.
+    const CostBreakdown turn = cost_of(m, {500.0, 500.0, 150.0});
+    CHECK(turn.terms[3] == Approx(90.0));
+    m->turn_threshold = 90.0;  // angles at or below the threshold are free
+    CHECK(cost_of(m, {500.0, 500.0, 150.0}).terms[3] == Approx(0.0).margin(1e-12));
+    // Climb 50 m over 400 m then descend 50 m over 400 m (straight line in plan view).
+    m->goal = {900.0, 500.0, 150.0};
+    m->turn_threshold = 0.0;
+    const double climb = std::atan2(50.0, 400.0) * 180.0 / M_PI;
+    CHECK(cost_of(m, {500.0, 500.0, 200.0}).terms[3] == Approx(2 * climb));
+    m->climb_weight = 0.5;
+    CHECK(cost_of(m, {500.0, 500.0, 200.0}).terms[3] == Approx(climb));
+}
+
+TEST_CASE("the cylinder clearance is the distance to the solid cylinder",
+          "[path_planning][safe]") {
+    const double a[3] = {-100.0, 0.0, 150.0}, b[3] = {100.0, 0.0, 150.0};
+    // Unbounded cylinder of radius 10 centred 30 m off the segment: 20 m.
+    CHECK(SafeCost::cylinder_clearance(a, b, 0.0, 30.0, 10.0, infinity) == Approx(20.0));
+    // Top at 140 m, right under the segment: 10 m above it.
+    CHECK(SafeCost::cylinder_clearance(a, b, 0.0, 0.0, 10.0, 140.0) == Approx(10.0));
+    // Top at 146 m and 13 m off to the side: the edge of the top is (3, 4) away.
+    CHECK(SafeCost::cylinder_clearance(a, b, 0.0, 13.0, 10.0, 146.0) == Approx(5.0));
+}
