@@ -34,6 +34,21 @@ TEST_CASE("pagmo-cmaes minimises a 5-D sphere within 3000 evaluations") {
     CHECK(result.best_fitness < 1e-6);
 }
 
+TEST_CASE("pagmo-cmaes keeps its search inside the box (force_bounds)") {
+    // With force_bounds = false the bridge evaluates out-of-box samples at their projection;
+    // on this ellipsoid the mean then drifted past the boundary along a cheap coordinate, where
+    // the projected fitness is flat, and stayed there (errors 1e5-1e7). Clamping inside pagmo,
+    // the bridge's default, keeps the distribution in the box. (pagmo's xnes updates from the
+    // unclamped draws, so clamping does not help it: docs/pagmo.md.)
+    const AnyProblem ellipsoid = Ellipsoid(10);
+    for (std::uint64_t seed : {1, 2, 3}) {
+        INFO("seed " << seed);
+        const RunResult result =
+            run_bridged(ellipsoid, make_algorithm("pagmo-cmaes"), evaluations(30000), seed);
+        CHECK(result.best_fitness < 1e-6);
+    }
+}
+
 TEST_CASE("every bridged algorithm spends exactly the evaluation budget, inside the box") {
     const AnyProblem sphere = Sphere(4);
     for (const auto& name : pagmo_algorithm_names()) {

@@ -5,6 +5,7 @@
 #include "starling/encodings/cartesian.hpp"
 #include "starling/problem.hpp"
 
+#include <cmath>
 #include <limits>
 #include <span>
 #include <string>
@@ -22,6 +23,22 @@ struct Sphere {
         double s = 0.0;
         for (double v : x)
             s += v * v;
+        return s;
+    }
+};
+
+// A high-conditioned ellipsoid on [-100, 100]^D: sum 10^(6 i/(D-1)) x_i^2, minimum 0 at 0. Its
+// cheap coordinates let an evolution strategy wander past the boundary.
+struct Ellipsoid {
+    Bounds box;
+    explicit Ellipsoid(std::size_t dimension) : box(Bounds::uniform(dimension, -100.0, 100.0)) {}
+    std::string name() const { return "test-ellipsoid"; }
+    std::size_t dimension() const { return box.size(); }
+    const Bounds& bounds() const { return box; }
+    double evaluate(std::span<const double> x) const {
+        double s = 0.0;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            s += std::pow(10.0, 6.0 * double(i) / double(x.size() - 1)) * x[i] * x[i];
         return s;
     }
 };
