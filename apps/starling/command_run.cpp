@@ -72,10 +72,13 @@ int command_run(const std::vector<std::string>& args, const Registry& registry) 
                outcome.runs_done_now, outcome.runs_done_before, outcome.wall_seconds,
                runner_threads(runner.threads, outcome.runs_done_now));
 
-    const results::ResultSet set = results::read_results(*runner.output_directory);
-    const Analysis analysis = analyze(set);
-    TableOptions table;
-    fmt::print("\n{}", summary_table(analysis, table));
+    try {
+        const Analysis analysis = analyze(results::read_results(*runner.output_directory));
+        fmt::print("\n{}", summary_table(analysis, TableOptions{}));
+    } catch (const std::exception& e) {
+        // The runs are done and on disk; only the summary could not be made.
+        fmt::print("\nno summary: {}\n", e.what());
+    }
     fmt::print("\nresults: {}\nstatistics and the paper's tables: starling stats {}\n",
                runner.output_directory->string(), runner.output_directory->string());
     return 0;

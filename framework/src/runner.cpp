@@ -149,6 +149,14 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
     std::vector<AnyOptimizer> optimizers;
     for (const auto& a : experiment.algorithms)
         optimizers.push_back(make_optimizer(registry, a));
+    if (experiment.statistics.metric == "error")
+        for (std::size_t p = 0; p < prototypes.size(); ++p)
+            if (!prototypes[p].known_optimum())
+                throw ConfigError(
+                    {experiment.file.string(), "statistics.metric"},
+                    fmt::format("metric 'error' needs a known optimum, and problem "
+                                "'{}' ({}) has none; use metric: fitness",
+                                experiment.problems[p].label, experiment.problems[p].name));
     for (std::size_t p = 0; p < prototypes.size(); ++p)
         for (const auto& a : experiment.algorithms)
             (void)make_encoding(registry, a.encoding, a.encoding_parameters, prototypes[p]);

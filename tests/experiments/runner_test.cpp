@@ -295,3 +295,17 @@ TEST_CASE("without an output directory the runner only returns records", "[exper
     for (std::size_t i = 0; i < records.size(); ++i)
         CHECK(records[i].spec.index == i);
 }
+
+TEST_CASE("metric: error on a problem without a known optimum fails before any run",
+          "[experiments][runner]") {
+    const Registry registry = testing::test_registry();
+    const Experiment e = testing::parse_text(
+        "runs: 1\ntermination: {iterations: 2}\nproblems: [quadratic]\n"
+        "algorithms: [{name: pso, population: 4}]\nstatistics: {metric: error}\n",
+        registry);
+    TemporaryDirectory tmp;
+    CHECK_THROWS_WITH(run_into(e, tmp / "out", 1), Catch::Contains("statistics.metric") &&
+                                                       Catch::Contains("'quadratic'") &&
+                                                       Catch::Contains("known optimum"));
+    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}
