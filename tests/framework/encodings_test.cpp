@@ -131,7 +131,7 @@ TEST_CASE("spherical-chain on a benchmark box: free chains of 2-D or 3-D points"
     CHECK(two.points() == 3);
     CHECK(two.origin() == vec({0, 0}));
     CHECK(two.genotype_bounds().upper[0] == Approx(0.5 * std::sqrt(200.0)));
-    CHECK(two.genotype_bounds().lower[1] == Approx(-pi));
+    CHECK(two.genotype_bounds().lower[1] == Approx(-2 * pi));
     // (r, phi) = (2, 0), (1, pi/2), (3, pi): (2,0) -> (2,1) -> (-1,1).
     const auto x = decode(two, {2, 0, 1, pi / 2, 3, pi});
     CHECK(x[0] == Approx(2));
@@ -171,7 +171,7 @@ TEST_CASE("hyperspherical decodes about the centre and round-trips", "[encodings
     Hyperspherical h(EncodingContext{box, std::nullopt}, {});
     CHECK(h.genotype_bounds().upper[0] == Approx(0.5 * std::sqrt(3 * 400.0)));
     CHECK(h.genotype_bounds().upper[1] == Approx(pi));
-    CHECK(h.genotype_bounds().lower[2] == Approx(-pi));
+    CHECK(h.genotype_bounds().lower[2] == Approx(-2 * pi));
     // r = 2, theta1 = pi/2, theta2 = pi/2: x = (2 cos90, 2 sin90 cos90, 2 sin90 sin90) = (0,0,2).
     auto x = decode(h, {2, pi / 2, pi / 2});
     CHECK(x[0] == Approx(0).margin(1e-12));

@@ -31,8 +31,10 @@ Hyperspherical::Hyperspherical(const EncodingContext& context, const Options& op
             lo[i] = 0.0;
             hi[i] = pi;
         }
-        lo[d - 1] = -pi;
-        hi[d - 1] = pi;
+        // Two turns for the last angle, so that no direction lies on the edge of the box (see
+        // the spherical chain).
+        lo[d - 1] = -2 * pi;
+        hi[d - 1] = 2 * pi;
     }
     genotype_ = Bounds(lo, hi);
 }

@@ -50,9 +50,9 @@ void register_components(Registry& registry) {
                          "anchored chains: largest step = step_factor |goal - start| / points"),
           real_parameter("elevation_limit", 0.0, 0.0, std::numbers::pi / 2,
                          "largest |elevation| in radians; 0: pi/4 anchored, pi/2 free"),
-          real_parameter("azimuth_limit", 0.0, 0.0, std::numbers::pi,
-                         "largest |azimuth - bearing to goal| in radians; 0: pi/4 anchored, pi "
-                         "free")}},
+          real_parameter("azimuth_limit", 0.0, 0.0, 2 * std::numbers::pi,
+                         "largest |azimuth - bearing to goal| in radians; 0: pi/4 anchored, "
+                         "2 pi free")}},
         [](const ParameterSet& p, const EncodingContext& c) {
             return AnyEncoding(SphericalChain(c, chain_options(p, c)));
         }});

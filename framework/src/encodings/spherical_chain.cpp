@@ -31,7 +31,10 @@ SphericalChain::SphericalChain(const EncodingContext& context, const Options& op
     const auto K = Eigen::Index(k_);
     double max_step = 0.0;
     double elevation_limit = options.elevation_limit.value_or(pi / 2);
-    double azimuth_limit = options.azimuth_limit.value_or(pi);
+    // A free chain's azimuth spans two turns: with a single turn [-pi, pi], a step whose best
+    // direction is near -pi/+pi sits on the edge of the box, where optimizers clamp it and get
+    // stuck; with two turns every direction has an interior representative.
+    double azimuth_limit = options.azimuth_limit.value_or(2 * pi);
     if (context.anchor) {
         const ChainAnchor& a = *context.anchor;
         if (std::size_t(a.origin.size()) != k_ || std::size_t(a.target.size()) != k_)

@@ -4,7 +4,8 @@
 //   x_1 = c_1 + r cos(theta_1)
 //   x_i = c_i + r sin(theta_1) ... sin(theta_{i-1}) cos(theta_i)     (1 < i < D)
 //   x_D = c_D + r sin(theta_1) ... sin(theta_{D-1})
-// with theta_1 .. theta_{D-2} in [0, pi], theta_{D-1} in [-pi, pi], r in [0, r_max].
+// with theta_1 .. theta_{D-2} in [0, pi], theta_{D-1} in [-2 pi, 2 pi] (two turns, so no
+// direction lies on the edge of the box), r in [0, r_max].
 // The centre defaults to the centre of the problem's box, r_max to half its diagonal, so that
 // every point of the box has a genotype. For D = 1 the genotype is (r) with r in [-r_max, r_max].
 //

@@ -18,7 +18,8 @@
 // psi in [-elevation_limit, elevation_limit], phi in [phi0 - azimuth_limit, phi0 + azimuth_limit];
 // defaults step_factor 2, limits pi/4: the paper's box. Free (no anchor): origin = the centre of
 // the point box, r in [0, half the diagonal of the point box], psi in [-pi/2, pi/2], phi in
-// [-pi, pi] unless limits are given.
+// [-2 pi, 2 pi] (two turns, so that no direction lies on the edge of the box) unless limits are
+// given.
 //
 // Repair ("clamp-chain"): each coordinate is clamped to the problem's bounds as soon as it is
 // computed, and the next point is built from the clamped point. This is the public code's rule.
