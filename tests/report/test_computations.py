@@ -114,6 +114,19 @@ class Errors(unittest.TestCase):
         self.assertEqual(problem_kinds.final_error(self.run_with(math.inf, {}), 0.0), math.inf)
 
 
+class Layout(unittest.TestCase):
+    def test_a_single_panel_still_fills_a_page_width(self):
+        import matplotlib.pyplot as plt
+        from starling_report.layout import panel_grid
+        figure, axes = panel_grid(1, panel_width=4.6, panel_height=3.4)
+        self.assertGreaterEqual(figure.get_size_inches()[0] * 150, 900)
+        plt.close(figure)
+        figure, axes = panel_grid(5, panel_width=4.6, panel_height=3.4)
+        self.assertEqual(len(axes), 6)  # 3 rows of 2; the caller hides the sixth
+        self.assertAlmostEqual(figure.get_size_inches()[1], 3 * 3.4)
+        plt.close(figure)
+
+
 class Loading(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory(prefix="starling-report-load-")

@@ -8,10 +8,8 @@ import os
 import sys
 import traceback
 
-from .report import build_report
 from .results import ReportError, load_results
 from .starling_stats import starling_stats_markdown
-from .style import apply_style
 
 PROGRAM = "starling report"
 
@@ -66,6 +64,10 @@ def main(argv):
     except OSError as e:
         _say(f"{report_dir}: cannot create the report directory: {e.strerror}")
         return 1
+    # Imported only now: matplotlib and scipy take a while, and the error cases need neither.
+    from .report import build_report
+    from .style import apply_style
+
     apply_style()
     log = (lambda message: None) if args.quiet else (lambda message: sys.stderr.write(message + "\n"))
     try:

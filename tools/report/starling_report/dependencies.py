@@ -1,5 +1,5 @@
 """Checks that Debian's numpy, matplotlib and scipy are importable before anything uses them."""
-import importlib
+import importlib.util
 import sys
 
 # Python module -> Debian package that provides it for /usr/bin/python3.
@@ -11,13 +11,9 @@ EXIT_MISSING_DEPENDENCY = 3
 
 
 def missing_modules(modules):
-    missing = []
-    for module, package in modules:
-        try:
-            importlib.import_module(module)
-        except ImportError:
-            missing.append((module, package))
-    return missing
+    # find_spec looks for the module without importing it (matplotlib and scipy take a while).
+    return [(module, package) for module, package in modules
+            if importlib.util.find_spec(module) is None]
 
 
 def require_dependencies():
