@@ -91,25 +91,49 @@ std::vector<Landform> draw_landforms(const SyntheticTerrainOptions& o, Random& r
     return forms;
 }
 
+// Random heights on a square lattice, interpolated smoothly between lattice points.
+class ValueNoise {
+  public:
+    ValueNoise(const SyntheticTerrainOptions& o, double spacing, double amplitude, Random& random)
+        : spacing_(spacing),
+          columns_(std::size_t(o.width / spacing) + 2),
+          rows_(std::size_t(o.depth / spacing) + 2) {
+        values_.resize(columns_ * rows_);
+        for (double& v : values_)
+            v = amplitude * random.uniform(-1.0, 1.0);
+    }
+    double operator()(double x, double y) const {
+        const double fx = x / spacing_, fy = y / spacing_;
+        const auto i = std::min(std::size_t(fx), columns_ - 2);
+        const auto j = std::min(std::size_t(fy), rows_ - 2);
+        const double tx = blend(fx - double(i)), ty = blend(fy - double(j));
+        const double* row0 = values_.data() + j * columns_ + i;
+        const double* row1 = row0 + columns_;
+        const double bottom = row0[0] + tx * (row0[1] - row0[0]);
+        const double top = row1[0] + tx * (row1[1] - row1[0]);
+        return bottom + ty * (top - bottom);
+    }
+
+  private:
+    static double blend(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+    double spacing_;
+    std::size_t columns_, rows_;
+    std::vector<double> values_;
+};
+
 std::shared_ptr<const Terrain> make_synthetic(const SyntheticTerrainOptions& o) {
     const auto [columns, rows] = grid_size(o.width, o.depth, o.resolution, "synthetic");
     if (!(o.relief >= 0.0)) throw Error("synthetic terrain: relief must be >= 0");
     Random random(splitmix64(o.seed ^ 0x5EED7E22A1ull));
     const std::vector<Landform> forms = draw_landforms(o, random);
-    // A gentle regional tilt and a short-wavelength texture, so no two valleys look alike.
+    // A gentle regional tilt, and texture from three octaves of smooth value noise (random
+    // heights on square lattices of 600, 300 and 150 m, blended with a C2 quintic), so slopes
+    // vary the way real ones do instead of repeating.
     const double tilt_angle = random.uniform(0.0, 2.0 * std::numbers::pi);
     const double tilt = random.uniform(0.05, 0.2);
-    struct Wave {
-        double kx, ky, phase, amplitude;
-    };
-    std::vector<Wave> waves;
-    for (int i = 0; i < 6; ++i) {
-        const double wavelength = random.uniform(150.0, 500.0);
-        const double direction = random.uniform(0.0, 2.0 * std::numbers::pi);
-        const double k = 2.0 * std::numbers::pi / wavelength;
-        waves.push_back({k * std::cos(direction), k * std::sin(direction),
-                         random.uniform(0.0, 2.0 * std::numbers::pi), random.uniform(0.01, 0.03)});
-    }
+    const std::vector<ValueNoise> texture{ValueNoise(o, 600.0, 0.12, random),
+                                          ValueNoise(o, 300.0, 0.06, random),
+                                          ValueNoise(o, 150.0, 0.03, random)};
 
     std::vector<double> raw(columns * rows);
     const double diagonal = std::hypot(o.width, o.depth);
@@ -128,8 +152,8 @@ std::shared_ptr<const Terrain> make_synthetic(const SyntheticTerrainOptions& o) 
                 const double q = 0.5 * (u * u + w * w);
                 if (q < 40.0) v += f.amplitude * std::exp(-q);
             }
-            for (const Wave& wave : waves)
-                v += wave.amplitude * std::sin(wave.kx * x + wave.ky * y + wave.phase);
+            for (const ValueNoise& noise : texture)
+                v += noise(x, y);
             raw[r * columns + c] = v;
         }
     }
