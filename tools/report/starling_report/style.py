@@ -67,7 +67,7 @@ class FigureFile:
 
 def safe_stem(text):
     """A file-name-safe version of a label."""
-    cleaned = "".join(c if c.isalnum() or c in "-_." else "_" for c in text)
+    cleaned = "".join(c if (c.isascii() and c.isalnum()) or c in "-_." else "_" for c in text)
     return cleaned.strip("._") or "x"
 
 

@@ -87,8 +87,8 @@ def _point(value, where):
 
 
 def _axis(values, where):
-    if not isinstance(values, list) or not values:
-        raise MetadataError(f"{where} must be a non-empty array of numbers")
+    if not isinstance(values, list) or len(values) < 2:
+        raise MetadataError(f"{where} must be an array of at least two numbers")
     axis = np.array([_number(v, f"{where}[{i}]") for i, v in enumerate(values)])
     steps = np.diff(axis)
     if len(axis) > 1 and not (np.all(steps > 0) or np.all(steps < 0)):
