@@ -66,17 +66,18 @@ void Abc::optimize(Run& run) const {
         candidates(j, cc) = std::clamp(v, box.lower[j], box.upper[j]);
         source_of[c] = s;
     };
-    // Greedy selection of the first `evaluated` candidates, in bee order.
+    // Greedy selection of the first `evaluated` candidates, in bee order. A candidate no worse
+    // than its source replaces it, but only a strict improvement resets the trial counter: on a
+    // plateau (every source infeasible, all +inf) the sources still drift instead of freezing.
     auto select = [&](std::size_t evaluated) {
         for (std::size_t c = 0; c < evaluated; ++c) {
             const std::size_t s = source_of[c];
-            if (candidate_f[c] < f[s]) {
+            const bool improved = candidate_f[c] < f[s];
+            if (improved || candidate_f[c] == f[s]) {
                 f[s] = candidate_f[c];
                 X.col(Eigen::Index(s)) = candidates.col(Eigen::Index(c));
-                trials[s] = 0;
-            } else {
-                ++trials[s];
             }
+            trials[s] = improved ? 0 : trials[s] + 1;
         }
     };
 

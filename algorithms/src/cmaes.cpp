@@ -101,6 +101,16 @@ Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_siz
             return Outcome::run_stopped;
         }
         detail::rank_by_fitness(f, order);
+        if (std::isinf(f[order[0]])) {
+            // Nothing finite (all infeasible): the ranking is arbitrary and carries no
+            // information, so the mean, the paths and C stay as they are (a random walk of C
+            // would soon trip ConditionCov); only the step grows, by the flat-fitness rule,
+            // until the folded samples cover the box.
+            sigma = std::min(sigma * std::exp(0.2 + cs / ds), max_sigma);
+            end_generation(run, initialized);
+            if (run.should_stop()) return Outcome::run_stopped;
+            continue;
+        }
 
         // Mean, evolution paths, covariance, step size.
         old_mean = mean;

@@ -101,7 +101,7 @@ void Lshade::optimize(Run& run) const {
             double(initial_size) + (double(min_size) - double(initial_size)) * fraction));
         const std::size_t next_size = std::clamp(target_size, min_size, N);
         if (next_size < N) {
-            detail::rank_by_fitness(std::span<const double>(f).first(N), order);
+            detail::rank_by_fitness(std::span<const double>(f).first(N), order, rng);
             for (std::size_t j = 0; j < next_size; ++j) {
                 trials.col(Eigen::Index(j)) = X.col(Eigen::Index(order[j]));
                 trial_f[j] = f[order[j]];
@@ -115,7 +115,7 @@ void Lshade::optimize(Run& run) const {
                 --archived;
             }
         }
-        detail::rank_by_fitness(std::span<const double>(f).first(N), order);
+        detail::rank_by_fitness(std::span<const double>(f).first(N), order, rng);
         const std::size_t p_count = std::min(
             N, std::max<std::size_t>(2, std::size_t(std::llround(settings_.p_best * double(N)))));
 
@@ -171,7 +171,8 @@ void Lshade::optimize(Run& run) const {
                 success_f.push_back(F[i]);
                 improvement.push_back(f[i] - trial_f[i]);
             }
-            if (trial_f[i] <= f[i]) {
+            // No worse replaces, but +inf never replaces +inf (see lshade.hpp).
+            if (trial_f[i] < f[i] || (trial_f[i] == f[i] && std::isfinite(f[i]))) {
                 f[i] = trial_f[i];
                 X.col(Eigen::Index(i)) = trials.col(Eigen::Index(i));
             }

@@ -43,6 +43,19 @@ inline void rank_by_fitness(std::span<const double> f, std::vector<std::size_t>&
                      [&](std::size_t a, std::size_t b) { return f[a] < f[b]; });
 }
 
+// The same ranking with ties broken at random instead of by index. For algorithms whose
+// individuals keep their index from one generation to the next (L-SHADE), index order would
+// favour the same few individuals on a plateau (an all-infeasible population).
+inline void rank_by_fitness(std::span<const double> f, std::vector<std::size_t>& order,
+                            Random& rng) {
+    order.resize(f.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    for (std::size_t i = order.size(); i > 1; --i)
+        std::swap(order[i - 1], order[std::size_t(rng.below(i))]);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return f[a] < f[b]; });
+}
+
 // A uniform index in [0, n) different from `excluded` (n >= 2).
 inline std::size_t other_index(Random& rng, std::size_t n, std::size_t excluded) {
     std::size_t k = std::size_t(rng.below(n - 1));

@@ -2,8 +2,10 @@
 // Artificial bee colony in Karaboga's standard form (Karaboga & Basturk 2007, 2008; Karaboga &
 // Akay 2009). `population` food sources, one employed bee each and as many onlookers:
 //   employed   each bee tries v = x_i with one coordinate j moved: v_j = x_ij + phi (x_ij - x_kj),
-//              phi ~ U(-1, 1), k != i a random other source; the better of x_i and v is kept
-//              and a failure increments the source's trial counter;
+//              phi ~ U(-1, 1), k != i a random other source; v replaces x_i when it is no
+//              worse, and anything but a strict improvement increments the trial counter
+//              (the original keeps x_i on a tie, which freezes a colony whose sources are all
+//              infeasible, +inf: here they drift until something feasible turns up);
 //   onlookers  as many trials again, at sources chosen by roulette with probability
 //              fit_i / sum fit, fit = 1 / (1 + f) for f >= 0 and 1 + |f| otherwise (an infinite
 //              cost has fitness 0; when every source has fitness 0 the choice is uniform);

@@ -19,9 +19,11 @@
 // on a face stays reachable (it becomes the fold point). sigma is capped at 1000 unit-cube
 // widths so a flat landscape cannot overflow it.
 //
-// Flat fitness (the best and the ceil(0.7 lambda)-th value equal, e.g. every sample infeasible):
-// sigma grows by exp(0.2 + c_sigma / d_sigma), as in Hansen's cmaes.m, and the folded samples
-// soon cover the box uniformly until something finite is found.
+// Flat fitness (the best and the ceil(0.7 lambda)-th value equal): sigma grows by
+// exp(0.2 + c_sigma / d_sigma), as in Hansen's cmaes.m. A generation with no finite value at all
+// (every sample infeasible, +inf) carries no information: it changes nothing but sigma, which
+// grows by the same factor, so the folded samples soon cover the box uniformly until something
+// finite is found, and no stopping criterion can fire on a random walk of C.
 //
 // Stopping and restarts. A run of the distribution ends on TolX (sigma times every coordinate's
 // spread and the evolution path below tolerance_x), TolFun (the best values of the last

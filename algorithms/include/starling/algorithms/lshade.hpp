@@ -20,7 +20,14 @@
 // of 10000 x dimension evaluations (the CEC convention) is assumed. See detail/run_length.hpp.
 //
 // Infinite costs: an improvement over an infinite parent has infinite weight; when a generation
-// has such improvements, only they share the memory update, equally (no inf / inf).
+// has such improvements, only they share the memory update, equally (no inf / inf). A trial
+// replaces its parent when it is no worse, as in the authors' code, except that an infinite
+// trial never replaces an infinite parent: otherwise an all-infeasible population (every random
+// path of the paper's scenarios) accepts every trial and current-to-pbest contracts it to a
+// point before anything feasible is found (on christmas-ref, cartesian, 100500 evaluations: 2
+// or 3 feasible runs of 5 before, 10 of 10 after). Ties in the
+// ranking (p-best choice, size reduction) are broken at random, so an all-infeasible population
+// is not pulled towards its lowest indices.
 
 #include "starling/optimizer.hpp"
 #include "starling/parameters.hpp"
