@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <fstream>
-#include <sys/wait.h>
 
 using namespace starling;
 using starling::testing::agrees;
@@ -44,9 +44,11 @@ TEST_CASE("starling evaluate reproduces the reference CSV", "[path_planning][com
     const auto csv = testing::require_shared_file("data/reference/spso_reference_costs_dev.csv");
     if (csv.empty() || testing::require_shared_file("data/ChrismasTerrain.tif").empty()) return;
     testing::TemporaryFolder folder;
-    const Outcome o = run_starling("evaluate configs/scenarios/christmas-ref.yaml --encoding "
-                                   "spherical-chain --genotypes '" + csv.string() + "'",
-                                   folder);
+    const Outcome o = run_starling(
+        "evaluate configs/scenarios/christmas-ref.yaml --encoding "
+        "spherical-chain --genotypes '" +
+            csv.string() + "'",
+        folder);
     INFO(o.err);
     REQUIRE(o.status == 0);
     std::istringstream text(o.out);
@@ -65,8 +67,7 @@ TEST_CASE("starling evaluate reproduces the reference CSV", "[path_planning][com
                 UNSCOPED_INFO("row " << row + 1 << " " << column);
             }
         }
-        CHECK((ours.text(row, "feasible") == "true") ==
-              std::isfinite(theirs.number(row, "cost")));
+        CHECK((ours.text(row, "feasible") == "true") == std::isfinite(theirs.number(row, "cost")));
     }
     CHECK(disagreements == 0);
 }
@@ -75,9 +76,11 @@ TEST_CASE("starling plan plans on a synthetic scenario and writes CSV and JSON",
           "[path_planning][commands]") {
     testing::TemporaryFolder folder;
     const auto out = folder.path() / "plan";
-    const Outcome o = run_starling("plan configs/scenarios/synthetic-1.yaml --seed 3 --set "
-                                   "population=40 --set iterations=15 --out '" + out.string() + "'",
-                                   folder);
+    const Outcome o = run_starling(
+        "plan configs/scenarios/synthetic-1.yaml --seed 3 --set "
+        "population=40 --set iterations=15 --out '" +
+            out.string() + "'",
+        folder);
     INFO(o.out << o.err);
     REQUIRE((o.status == 0 || o.status == 3));
     CHECK_THAT(o.out, Catch::Contains("F1") && Catch::Contains("F4"));
@@ -97,9 +100,11 @@ TEST_CASE("starling plan plans on a synthetic scenario and writes CSV and JSON",
 
     // The same seed gives the same path.
     const auto again = folder.path() / "again";
-    run_starling("plan configs/scenarios/synthetic-1.yaml --seed 3 --set population=40 --set "
-                 "iterations=15 --out '" + again.string() + "'",
-                 folder);
+    run_starling(
+        "plan configs/scenarios/synthetic-1.yaml --seed 3 --set population=40 --set "
+        "iterations=15 --out '" +
+            again.string() + "'",
+        folder);
     CHECK(slurp(out / "path.csv") == slurp(again / "path.csv"));
 }
 
@@ -121,7 +126,8 @@ TEST_CASE("plan and evaluate explain themselves and reject bad input",
     CHECK_THAT(bad_value.err, Catch::Contains("lots"));
     const Outcome no_scenario = run_starling("plan configs/scenarios/nothing-here.yaml", folder);
     CHECK(no_scenario.status == 1);
-    CHECK_THAT(no_scenario.err, Catch::Contains("nothing-here.yaml") && Catch::Contains("not found"));
+    CHECK_THAT(no_scenario.err,
+               Catch::Contains("nothing-here.yaml") && Catch::Contains("not found"));
 
     const auto genotypes = folder.write("g.csv", "id,r1,psi1\n1,10,0.1\n");
     const Outcome missing_column = run_starling(

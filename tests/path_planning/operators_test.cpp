@@ -19,10 +19,10 @@ struct Fixture {
     std::string encoding = "cartesian";
 
     Fixture()
-        : problem(make_uav_path_problem(folder.write(
-              "flat.yaml",
-              "terrain: {type: flat, width: 1000, depth: 1000, resolution: 10}\n"
-              "start: [0, 0, 150]\ngoal: [1000, 0, 150]\nnodes: 6\n"))),
+        : problem(make_uav_path_problem(
+              folder.write("flat.yaml",
+                           "terrain: {type: flat, width: 1000, depth: 1000, resolution: 10}\n"
+                           "start: [0, 0, 150]\ngoal: [1000, 0, 150]\nnodes: 6\n"))),
           anchor(problem.anchor()) {}
 
     VariationContext context() const { return {problem.bounds(), anchor, encoding}; }
@@ -52,8 +52,10 @@ TEST_CASE("path-delete-node puts one waypoint on the line between its neighbours
         for (std::size_t k = 0; k < 4; ++k) {
             if (point(g, k) == point(before, k)) continue;
             ++changed;
-            const Eigen::Vector3d prev = k == 0 ? Eigen::Vector3d(f.anchor->origin) : point(before, k - 1);
-            const Eigen::Vector3d next = k == 3 ? Eigen::Vector3d(f.anchor->target) : point(before, k + 1);
+            const Eigen::Vector3d prev =
+                k == 0 ? Eigen::Vector3d(f.anchor->origin) : point(before, k - 1);
+            const Eigen::Vector3d next =
+                k == 3 ? Eigen::Vector3d(f.anchor->target) : point(before, k + 1);
             CHECK((point(g, k) - 0.5 * (prev + next)).norm() == Approx(0.0).margin(1e-9));
         }
         CHECK(changed == 1);
@@ -74,7 +76,8 @@ TEST_CASE("path-merge-nodes merges two consecutive waypoints at their midpoint",
     for (std::size_t k = 0; k + 1 < 4; ++k) {
         const Eigen::Vector3d merged = 0.5 * (point(before, k) + point(before, k + 1));
         if ((point(g, k) - merged).norm() > 1e-9) continue;
-        const Eigen::Vector3d next = k + 2 < 4 ? point(before, k + 2) : Eigen::Vector3d(f.anchor->target);
+        const Eigen::Vector3d next =
+            k + 2 < 4 ? point(before, k + 2) : Eigen::Vector3d(f.anchor->target);
         CHECK((point(g, k + 1) - 0.5 * (merged + next)).norm() == Approx(0.0).margin(1e-9));
         ++found;
     }
@@ -116,9 +119,8 @@ TEST_CASE("path operators refuse other encodings and non-path problems",
     Random random(1);
     std::vector<double> g = zigzag();
     f.encoding = "spherical-chain";
-    for (const VariationOperator* op :
-         std::initializer_list<const VariationOperator*>{new PathDeleteNode, new PathMergeNodes,
-                                                         new PathAddNode}) {
+    for (const VariationOperator* op : std::initializer_list<const VariationOperator*>{
+             new PathDeleteNode, new PathMergeNodes, new PathAddNode}) {
         CHECK_THROWS_WITH(op->apply(g, f.context(), random),
                           Catch::Contains("cartesian") && Catch::Contains("spherical-chain"));
         delete op;

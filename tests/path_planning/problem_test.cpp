@@ -26,7 +26,8 @@ TEST_CASE("cartesian, phase-angle and spherical-chain all work on uav-path",
     Registry registry;
     encodings::register_components(registry);
     for (std::size_t nodes : {12u, 22u}) {
-        const AnyProblem problem = make_uav_path_problem(scenario("synthetic-1"), std::nullopt, nodes);
+        const AnyProblem problem =
+            make_uav_path_problem(scenario("synthetic-1"), std::nullopt, nodes);
         REQUIRE(problem.dimension() == 3 * (nodes - 2));
         for (const char* name : {"cartesian", "phase-angle", "spherical-chain"}) {
             INFO(name << ", n = " << nodes);
@@ -37,8 +38,8 @@ TEST_CASE("cartesian, phase-angle and spherical-chain all work on uav-path",
             std::size_t finite = 0;
             for (int trial = 0; trial < 200; ++trial) {
                 for (std::size_t d = 0; d < box.size(); ++d)
-                    g[Eigen::Index(d)] = random.uniform(box.lower[Eigen::Index(d)],
-                                                        box.upper[Eigen::Index(d)]);
+                    g[Eigen::Index(d)] =
+                        random.uniform(box.lower[Eigen::Index(d)], box.upper[Eigen::Index(d)]);
                 encoding.decode(as_span(g), as_span(x));
                 REQUIRE(problem.bounds().contains(as_span(x)));
                 const Evaluation e = problem.terms(as_span(x));

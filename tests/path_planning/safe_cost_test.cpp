@@ -5,6 +5,7 @@
 
 #include "starling/path_planning/safe_cost.hpp"
 #include "starling/path_planning/uav_path_problem.hpp"
+#include "starling/random.hpp"
 
 #include <cmath>
 #include <limits>
@@ -22,7 +23,8 @@ std::shared_ptr<const Terrain> test_terrain(double ridge_height) {
     const std::size_t n = 101;
     std::vector<float> heights(n * n, 0.0f);
     for (std::size_t r = 0; r < n; ++r)
-        for (std::size_t c = 49; c <= 51; ++c) heights[r * n + c] = float(ridge_height);
+        for (std::size_t c = 49; c <= 51; ++c)
+            heights[r * n + c] = float(ridge_height);
     TerrainOrigin origin;
     origin.description = "test terrain";
     return std::make_shared<const Terrain>(n, n, std::move(heights), 10.0, 10.0, true,
@@ -145,8 +147,7 @@ TEST_CASE("smoothness adds turning angles and changes of climb angle, in degrees
     CHECK(cost_of(m, {500.0, 500.0, 200.0}).terms[3] == Approx(climb));
 }
 
-TEST_CASE("the cylinder clearance is the distance to the solid cylinder",
-          "[path_planning][safe]") {
+TEST_CASE("the cylinder clearance is the distance to the solid cylinder", "[path_planning][safe]") {
     const double a[3] = {-100.0, 0.0, 150.0}, b[3] = {100.0, 0.0, 150.0};
     // Unbounded cylinder of radius 10 centred 30 m off the segment: 20 m.
     CHECK(SafeCost::cylinder_clearance(a, b, 0.0, 30.0, 10.0, infinity) == Approx(20.0));
@@ -154,4 +155,60 @@ TEST_CASE("the cylinder clearance is the distance to the solid cylinder",
     CHECK(SafeCost::cylinder_clearance(a, b, 0.0, 0.0, 10.0, 140.0) == Approx(10.0));
     // Top at 146 m and 13 m off to the side: the edge of the top is (3, 4) away.
     CHECK(SafeCost::cylinder_clearance(a, b, 0.0, 13.0, 10.0, 146.0) == Approx(5.0));
+}
+
+TEST_CASE("the fast ground-clearance check agrees with sampling every point",
+          "[path_planning][safe]") {
+    // Rugged synthetic terrain flown low: many segments come close to the ground.
+    SyntheticTerrainOptions o;
+    o.width = 3000;
+    o.depth = 3000;
+    o.resolution = 10;
+    o.relief = 300;
+    o.seed = 5;
+    auto m = std::make_shared<PathModel>(*test_model(6));
+    m->terrain = synthetic_terrain(o);
+    m->x_max = m->y_max = 3000.0;
+    m->altitude_min = 10.0;
+    m->altitude_max = 120.0;
+    m->ground_clearance = 8.0;
+    m->start = {100.0, 100.0, 60.0};
+    m->goal = {2900.0, 2900.0, 60.0};
+    const UavPathProblem problem(m);
+    const Terrain& t = *m->terrain;
+    Random random(17);
+    std::size_t infeasible = 0, feasible = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        std::vector<double> x(12);
+        for (std::size_t k = 0; k < 4; ++k) {
+            x[3 * k] = random.uniform(0.0, 3000.0);
+            x[3 * k + 1] = random.uniform(0.0, 3000.0);
+            x[3 * k + 2] = random.uniform(60.0, 120.0);
+        }
+        // Sampling every point as the documentation describes it.
+        std::vector<std::array<double, 3>> p{{m->start[0], m->start[1], 0.0}};
+        for (std::size_t k = 0; k < 4; ++k)
+            p.push_back({x[3 * k], x[3 * k + 1], x[3 * k + 2]});
+        p.push_back({m->goal[0], m->goal[1], m->goal[2]});
+        p[0][2] = m->start[2];
+        bool clear = true;
+        for (std::size_t s = 0; s + 1 < p.size(); ++s) {
+            const double za = p[s][2] + t.height_at(p[s][0], p[s][1]);
+            const double zb = p[s + 1][2] + t.height_at(p[s + 1][0], p[s + 1][1]);
+            const double length = std::hypot(p[s + 1][0] - p[s][0], p[s + 1][1] - p[s][1]);
+            const double samples = std::ceil(length / 10.0);
+            for (double k = 1; k < samples; ++k) {
+                const double f = k / samples;
+                const double ground = t.height_at(p[s][0] + f * (p[s + 1][0] - p[s][0]),
+                                                  p[s][1] + f * (p[s + 1][1] - p[s][1]));
+                if (za + f * (zb - za) - ground < m->ground_clearance) clear = false;
+            }
+        }
+        const CostBreakdown b = problem.breakdown(x);
+        CHECK((b.terms[2] < infinity) == clear);
+        (clear ? feasible : infeasible) += 1;
+    }
+    // Both outcomes occur, so the comparison means something.
+    CHECK(feasible > 20);
+    CHECK(infeasible > 20);
 }

@@ -72,14 +72,17 @@ TEST_CASE("bad scenarios give clear errors naming the file and the key",
                           Catch::Contains("inside threat 1"));
     }
     SECTION("goal off the map") {
-        const auto file = folder.write("off.yaml", flat_scenario("[100, 100, 150]", "[1200, 900, 150]"));
+        const auto file =
+            folder.write("off.yaml", flat_scenario("[100, 100, 150]", "[1200, 900, 150]"));
         const std::string e = error_of(file);
         CHECK_THAT(e, Catch::Contains("off.yaml") && Catch::Contains("'goal'") &&
                           Catch::Contains("off the map"));
     }
     SECTION("goal under the ground") {
-        const auto file = folder.write("low.yaml", flat_scenario("[100, 100, 150]", "[900, 900, 0]"));
-        CHECK_THAT(error_of(file), Catch::Contains("'goal'") && Catch::Contains("above the ground"));
+        const auto file =
+            folder.write("low.yaml", flat_scenario("[100, 100, 150]", "[900, 900, 0]"));
+        CHECK_THAT(error_of(file),
+                   Catch::Contains("'goal'") && Catch::Contains("above the ground"));
     }
     SECTION("missing DEM") {
         const auto file = folder.write(
@@ -91,14 +94,13 @@ TEST_CASE("bad scenarios give clear errors naming the file and the key",
     }
     SECTION("unknown key") {
         const auto file = folder.write("typo.yaml", flat_scenario() + "threat_list: []\n");
-        CHECK_THAT(error_of(file), Catch::Contains("typo.yaml") &&
-                                       Catch::Contains("threat_list") &&
+        CHECK_THAT(error_of(file), Catch::Contains("typo.yaml") && Catch::Contains("threat_list") &&
                                        Catch::Contains("unknown key"));
     }
     SECTION("unknown key inside a threat") {
         const auto file = folder.write(
-            "radius.yaml", flat_scenario("[100, 100, 150]", "[900, 900, 150]",
-                                         "[{x: 500, y: 500, raduis: 100}]"));
+            "radius.yaml",
+            flat_scenario("[100, 100, 150]", "[900, 900, 150]", "[{x: 500, y: 500, raduis: 100}]"));
         CHECK_THAT(error_of(file), Catch::Contains("threats[0].raduis"));
     }
     SECTION("a value of the wrong type") {
@@ -106,8 +108,8 @@ TEST_CASE("bad scenarios give clear errors naming the file and the key",
         CHECK_THAT(error_of(file), Catch::Contains("'start'") && Catch::Contains("3 numbers"));
     }
     SECTION("cost settings in reference mode") {
-        const auto file =
-            folder.write("refcost.yaml", flat_scenario() + "mode: reference\ncost: {weights: [1, 1, 1, 1]}\n");
+        const auto file = folder.write(
+            "refcost.yaml", flat_scenario() + "mode: reference\ncost: {weights: [1, 1, 1, 1]}\n");
         CHECK_THAT(error_of(file), Catch::Contains("'cost'") && Catch::Contains("reference mode"));
     }
     SECTION("missing file") {
@@ -123,9 +125,9 @@ TEST_CASE("bad scenarios give clear errors naming the file and the key",
 TEST_CASE("a threat with a height can be overflown at the start", "[path_planning][scenario]") {
     testing::TemporaryFolder folder;
     // The start is inside the footprint of a 50 m tall threat but 150 m above the ground.
-    const auto file = folder.write(
-        "over.yaml", flat_scenario("[500, 500, 150]", "[900, 900, 150]",
-                                   "[{x: 520, y: 500, radius: 100, height: 50}]"));
+    const auto file =
+        folder.write("over.yaml", flat_scenario("[500, 500, 150]", "[900, 900, 150]",
+                                                "[{x: 520, y: 500, radius: 100, height: 50}]"));
     const UavPathProblem problem = make_uav_path_problem(file);
     REQUIRE(problem.model().threats[0].top);
     CHECK(*problem.model().threats[0].top == Approx(10.0 + 50.0));  // ground 10 m + 50 m
@@ -137,7 +139,8 @@ TEST_CASE("a threat with a height can be overflown at the start", "[path_plannin
 TEST_CASE("every shipped scenario loads and has a feasible straight-ish start",
           "[path_planning][scenario]") {
     const auto folder = testing::source_path("configs/scenarios");
-    const bool have_dem = std::filesystem::exists(testing::shared_dir() / "data/ChrismasTerrain.tif");
+    const bool have_dem =
+        std::filesystem::exists(testing::shared_dir() / "data/ChrismasTerrain.tif");
     std::size_t loaded = 0;
     for (const auto& entry : std::filesystem::directory_iterator(folder)) {
         if (entry.path().extension() != ".yaml") continue;
@@ -163,8 +166,8 @@ TEST_CASE("christmas-ref in safe mode: pixels become metres", "[path_planning][s
     CHECK(m.danger_distance == Approx(50.0));
     CHECK(m.x_max == Approx(1044 * 5.0));
     // The ground under the start agrees between the two lookups at a pixel centre.
-    const UavPathProblem ref = make_uav_path_problem(
-        testing::source_path("configs/scenarios/christmas-ref.yaml"));
+    const UavPathProblem ref =
+        make_uav_path_problem(testing::source_path("configs/scenarios/christmas-ref.yaml"));
     CHECK(*m.ground(m.start[0], m.start[1]) == Approx(216.92611694335938));
     CHECK(*ref.model().ground(200, 100) == 216.92611694335938);
 }

@@ -50,8 +50,8 @@ std::filesystem::path write_geotiff(const std::filesystem::path& file, const Ras
     for (int b = 1; b <= spec.bands; ++b) {
         GDALRasterBand* band = d->GetRasterBand(b);
         if (spec.nodata) band->SetNoDataValue(*spec.nodata);
-        REQUIRE(band->RasterIO(GF_Write, 0, 0, spec.columns, spec.rows, values.data(),
-                               spec.columns, spec.rows, GDT_Float32, 0, 0, nullptr) == CE_None);
+        REQUIRE(band->RasterIO(GF_Write, 0, 0, spec.columns, spec.rows, values.data(), spec.columns,
+                               spec.rows, GDT_Float32, 0, 0, nullptr) == CE_None);
     }
     GDALClose(d);
     return file;
@@ -65,7 +65,9 @@ RasterSpec projected_spec() {
 }
 
 // A plane in pixels: bilinear interpolation reproduces it exactly.
-double plane(int c, int r) { return 100.0 + 2.0 * c - 3.0 * r; }
+double plane(int c, int r) {
+    return 100.0 + 2.0 * c - 3.0 * r;
+}
 
 }  // namespace
 
@@ -92,7 +94,8 @@ TEST_CASE("a projected GeoTIFF loads in metres with bilinear heights", "[path_pl
     CHECK(terrain->height_at(0.0, 270.0) == Approx(plane(0, 0)));
     CHECK(terrain->height_at(30.0 * 5, 30.0 * (9 - 4)) == Approx(plane(5, 4)));
     // Between pixel centres, the plane again (bilinear is exact on planes).
-    CHECK(terrain->height_at(100.0, 100.0) == Approx(100.0 + 2.0 * 100.0 / 30 - 3.0 * (9 - 100.0 / 30)));
+    CHECK(terrain->height_at(100.0, 100.0) ==
+          Approx(100.0 + 2.0 * 100.0 / 30 - 3.0 * (9 - 100.0 / 30)));
     CHECK(terrain->height_at(570.0, 0.0) == Approx(plane(19, 9)));
     // Reference lookup: 1-based pixels, nearest, halves away from zero.
     float h = 0;
@@ -159,8 +162,8 @@ TEST_CASE("unusable DEM files are clear errors naming the file", "[path_planning
     testing::TemporaryFolder folder;
     SECTION("missing") {
         const auto file = folder.path() / "absent.tif";
-        CHECK_THROWS_WITH(load_dem(file), Catch::Contains("absent.tif") &&
-                                              Catch::Contains("file not found"));
+        CHECK_THROWS_WITH(load_dem(file),
+                          Catch::Contains("absent.tif") && Catch::Contains("file not found"));
     }
     SECTION("corrupt") {
         const auto file = folder.write("corrupt.tif", "this is not a GeoTIFF at all");
@@ -186,8 +189,8 @@ TEST_CASE("unusable DEM files are clear errors naming the file", "[path_planning
         spec.epsg_crs = "EPSG:2227";  // California zone 3, US survey feet
         spec.geotransform = {6000000.0, 100.0, 0.0, 2100000.0, 0.0, -100.0};
         const auto file = write_geotiff(folder.path() / "feet.tif", spec, plane);
-        CHECK_THROWS_WITH(load_dem(file), Catch::Contains("feet.tif") &&
-                                              Catch::Contains("not metres"));
+        CHECK_THROWS_WITH(load_dem(file),
+                          Catch::Contains("feet.tif") && Catch::Contains("not metres"));
     }
 }
 
@@ -213,7 +216,8 @@ TEST_CASE("synthetic terrain is deterministic from its seed, with realistic reli
     double steepest = 0.0;
     for (std::size_t r = 0; r < a->rows(); ++r)
         for (std::size_t col = 0; col + 1 < a->columns(); ++col)
-            steepest = std::max(steepest, double(std::abs(a->pixel(col + 1, r) - a->pixel(col, r))));
+            steepest =
+                std::max(steepest, double(std::abs(a->pixel(col + 1, r) - a->pixel(col, r))));
     CHECK(steepest < 60.0);  // under 72 degrees over 20 m
     CHECK(steepest > 1.0);
     CHECK_FALSE(a->georeference().located());

@@ -91,19 +91,40 @@ double SafeCost::cylinder_clearance(const double a[3], const double b[3], double
     return std::min({f1, f2, at(0.0), at(1.0)});
 }
 
-bool SafeCost::segment_clears_ground(std::size_t s) const {
+bool SafeCost::samples_clear_ground(std::size_t s, std::size_t level, std::size_t first,
+                                    std::size_t last, double samples) const {
     const double clearance = model_->ground_clearance;
-    const double samples = std::ceil(sl_[s] / sample_step_);
-    if (samples < 2.0) return true;  // the end points are checked with the waypoints
-    const auto count = std::size_t(samples);
     const double ax = px_[s], ay = py_[s], az = pz_[s];
     const double dz = pz_[s + 1] - az;
-    for (std::size_t k = 1; k < count; ++k) {
-        const double t = double(k) / samples;
-        const double ground = terrain_->height_at(ax + t * sx_[s], ay + t * sy_[s]);
-        if (az + t * dz - ground < clearance) return false;
+    const std::size_t run = Terrain::block_pixels(level);
+    for (std::size_t begin = first; begin <= last; begin += run) {
+        const std::size_t end = std::min(begin + run - 1, last);
+        const double t0 = double(begin) / samples, t1 = double(end) / samples;
+        const double lowest = std::min(az + t0 * dz, az + t1 * dz);
+        const float highest = terrain_->block_maximum(level, ax + t0 * sx_[s], ay + t0 * sy_[s],
+                                                      ax + t1 * sx_[s], ay + t1 * sy_[s]);
+        if (lowest - clearance >= double(highest) + 1e-6) continue;  // clearly high enough
+        if (level > 0) {
+            if (!samples_clear_ground(s, level - 1, begin, end, samples)) return false;
+            continue;
+        }
+        for (std::size_t k = begin; k <= end; ++k) {
+            const double t = double(k) / samples;
+            const double ground = terrain_->height_at(ax + t * sx_[s], ay + t * sy_[s]);
+            if (az + t * dz - ground < clearance) return false;
+        }
     }
     return true;
+}
+
+bool SafeCost::segment_clears_ground(std::size_t s) const {
+    // Samples every sample_step_ or less, at t = k / samples (the end points are checked with
+    // the waypoints). Runs of b samples span at most one block of b x b pixels in each
+    // direction, so a run whose lowest altitude clears the highest pixel of the blocks it
+    // touches needs no sampling: the answer is the same as sampling it, only sooner.
+    const double samples = std::ceil(sl_[s] / sample_step_);
+    if (samples < 2.0) return true;
+    return samples_clear_ground(s, Terrain::block_levels - 1, 1, std::size_t(samples) - 1, samples);
 }
 
 double SafeCost::threat_cost(std::size_t points, bool stop_at_infinity) const {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <new>
 
 #if defined(__linux__)
@@ -39,6 +40,29 @@ float* copy_to_page_friendly_memory(const std::vector<float>& heights) {
 
 void Terrain::Free::operator()(float* p) const {
     std::free(p);
+}
+
+void Terrain::build_block_maxima(const std::vector<float>& heights) {
+    for (std::size_t level = 0; level < block_levels; ++level) {
+        BlockLevel& b = blocks_[level];
+        b.pixels = block_pixels(level);
+        b.columns = (columns_ - 2) / b.pixels + 1;  // blocks of the cells' lower-left pixels
+        b.rows = (rows_ - 2) / b.pixels + 1;
+        b.maxima.assign(b.columns * b.rows, -std::numeric_limits<float>::infinity());
+        for (std::size_t r = 0; r < rows_; ++r)
+            for (std::size_t c = 0; c < columns_; ++c) {
+                const float h = heights[r * columns_ + c];
+                // Pixel (c, r) is a corner of cells of the block it starts and, when it lies on
+                // a block boundary, of the block before.
+                for (std::size_t br = r == 0 ? 0 : (r - 1) / b.pixels;
+                     br <= std::min(r / b.pixels, b.rows - 1); ++br)
+                    for (std::size_t bc = c == 0 ? 0 : (c - 1) / b.pixels;
+                         bc <= std::min(c / b.pixels, b.columns - 1); ++bc) {
+                        float& m = b.maxima[br * b.columns + bc];
+                        m = std::max(m, h);
+                    }
+            }
+    }
 }
 
 std::string to_string(TerrainKind kind) {
@@ -78,6 +102,7 @@ Terrain::Terrain(std::size_t columns, std::size_t rows, std::vector<float> heigh
     const auto [lo, hi] = std::minmax_element(heights.begin(), heights.end());
     min_height_ = *lo;
     max_height_ = *hi;
+    build_block_maxima(heights);
 }
 
 }  // namespace starling::path_planning

@@ -40,6 +40,8 @@ class SafeCost {
         double top;        // absolute altitude of the top; +inf without one
     };
     bool segment_clears_ground(std::size_t s) const;
+    bool samples_clear_ground(std::size_t s, std::size_t level, std::size_t first, std::size_t last,
+                              double samples) const;
     double threat_cost(std::size_t points, bool stop_at_infinity) const;
     double smoothness_cost(std::size_t points) const;
 

@@ -11,12 +11,15 @@
 
 #include "starling/path_planning/georeference.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace starling::path_planning {
@@ -56,6 +59,24 @@ class Terrain {
     }
     float min_height() const { return min_height_; }
     float max_height() const { return max_height_; }
+
+    // Maxima over blocks of pixels, for clearance checks that skip what is clearly high:
+    // level 0 has blocks of 8 x 8 cells, level 1 of 64 x 64. A level-L block of b x b cells
+    // holds the highest pixel of [b k, b k + b] in each direction, so a bilinear height anywhere
+    // in it is at most that value.
+    static constexpr std::size_t block_levels = 2;
+    static constexpr std::size_t block_pixels(std::size_t level) { return level == 0 ? 8 : 64; }
+    // The highest block maximum over the bounding box of two map points, at a level.
+    float block_maximum(std::size_t level, double x1, double y1, double x2, double y2) const {
+        const BlockLevel& b = blocks_[level];
+        const auto [c1, r1] = block_of(b, x1, y1);
+        const auto [c2, r2] = block_of(b, x2, y2);
+        float highest = -std::numeric_limits<float>::infinity();
+        for (std::size_t r = std::min(r1, r2); r <= std::max(r1, r2); ++r)
+            for (std::size_t c = std::min(c1, c2); c <= std::max(c1, c2); ++c)
+                highest = std::max(highest, b.maxima[r * b.columns + c]);
+        return highest;
+    }
 
     const Georeference& georeference() const { return georeference_; }
     const TerrainOrigin& origin() const { return origin_; }
@@ -108,8 +129,25 @@ class Terrain {
     double last_column_;
     double last_row_;
     bool metric_;
+    struct BlockLevel {
+        std::size_t pixels = 8;
+        std::size_t columns = 0;
+        std::size_t rows = 0;
+        std::vector<float> maxima;
+    };
+    std::pair<std::size_t, std::size_t> block_of(const BlockLevel& b, double x, double y) const {
+        double fx = x * inverse_spacing_x_;
+        double fy = double(rows_ - 1) - y * inverse_spacing_y_;
+        fx = fx < 0.0 ? 0.0 : (fx > last_column_ ? last_column_ : fx);
+        fy = fy < 0.0 ? 0.0 : (fy > last_row_ ? last_row_ : fy);
+        return {std::min(std::size_t(fx) / b.pixels, b.columns - 1),
+                std::min(std::size_t(fy) / b.pixels, b.rows - 1)};
+    }
+    void build_block_maxima(const std::vector<float>& heights);
+
     float min_height_ = 0.0f;
     float max_height_ = 0.0f;
+    BlockLevel blocks_[block_levels];
     Georeference georeference_;
     TerrainOrigin origin_;
 };
