@@ -31,6 +31,8 @@ int command_stats(const std::vector<std::string>& args, const Registry& registry
         "zero-below", po::value<double>(),
         "values below this (in absolute value) count as 0, e.g. 1e-8 for CEC errors")(
         "alpha", po::value<double>(), "significance level (default: the experiment's, 0.05)")(
+        "test", po::value<std::string>()->default_value("t-test"),
+        "the verdict column of --table paper: t-test (the paper's) or wilcoxon")(
         "decimals", po::value<int>(),
         "digits after the decimal point (default: four significant digits); the paper: 0")(
         "caption", po::value<std::string>(), "LaTeX caption (default: experiment name and metric)")(
@@ -73,6 +75,10 @@ int command_stats(const std::vector<std::string>& args, const Registry& registry
     TableOptions table;
     table.format = parse_table_format(vm["format"].as<std::string>());
     if (vm.count("decimals")) table.decimals = vm["decimals"].as<int>();
+    const std::string test = vm["test"].as<std::string>();
+    if (test != "t-test" && test != "wilcoxon")
+        throw Error(fmt::format("unknown --test '{}'; expected t-test or wilcoxon", test));
+    table.wilcoxon_verdicts = test == "wilcoxon";
     const std::string name = set.manifest["experiment"].value("name", std::string("experiment"));
     const std::string caption_base =
         vm.count("caption")

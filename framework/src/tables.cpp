@@ -167,7 +167,8 @@ std::string paper_table(const Analysis& a, const TableOptions& options) {
         std::string rules;
         for (std::size_t j = 0; j < k; ++j) {
             head.push_back("\\multicolumn{3}{c}{" + escape_latex(a.algorithms[j]) + "}");
-            sub.insert(sub.end(), {"Mean", "Std", "$t$-test"});
+            sub.insert(sub.end(),
+                       {"Mean", "Std", options.wilcoxon_verdicts ? "Wilcoxon" : "$t$-test"});
             rules += fmt::format("\\cmidrule(lr){{{}-{}}}", 2 + 3 * j, 4 + 3 * j);
         }
         out += row(head, f) + rules + "\n" + row(sub, f) + "\\midrule\n";
@@ -176,7 +177,8 @@ std::string paper_table(const Analysis& a, const TableOptions& options) {
         std::vector<char> align{'l'};
         for (std::size_t j = 0; j < k; ++j) {
             const std::string name = escape(a.algorithms[j], f);
-            head.insert(head.end(), {name + " Mean", name + " Std", name + " t-test"});
+            head.insert(head.end(), {name + " Mean", name + " Std",
+                                     name + (options.wilcoxon_verdicts ? " Wilcoxon" : " t-test")});
             align.insert(align.end(), {'r', 'r', 'c'});
         }
         out += row(head, f);
@@ -197,7 +199,8 @@ std::string paper_table(const Analysis& a, const TableOptions& options) {
             if (f != TableFormat::csv && any && cell.summary.mean == best) mean = bold(mean, f);
             cells.push_back(mean);
             cells.push_back(format_number(cell.summary.std, options.decimals));
-            cells.push_back(j == a.reference ? "NA" : verdict(cell.t_test, f));
+            const stats::TestResult& test = options.wilcoxon_verdicts ? cell.wilcoxon : cell.t_test;
+            cells.push_back(j == a.reference ? "NA" : verdict(test, f));
         }
         out += row(cells, f);
     }

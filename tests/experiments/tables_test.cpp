@@ -103,6 +103,15 @@ TEST_CASE("the paper's table: Mean | Std | t-test per algorithm, the best mean i
           "s2 & 54.0 & 3.2 & NA & \\textbf{42.0} & 1.6 & $D-$ & inf & n/a & NA \\\\\n"})
         CHECK_THAT(tex, Catch::Contains(part));
 
+    // The Wilcoxon verdicts instead: five runs can never reach 0.05 (exact p >= 0.0625), and the
+    // failed qpso run is a rank, not an NA.
+    TableOptions wilcoxon = markdown;
+    wilcoxon.wilcoxon_verdicts = true;
+    CHECK_THAT(
+        paper_table(a, wilcoxon),
+        Catch::Contains("spso Wilcoxon |") &&
+            Catch::Contains("| s2 | 54.0 | 3.2 | NA | **42.0** | 1.6 | N | inf | n/a | N |"));
+
     // Another reference changes every verdict column.
     AnalysisOptions by_pso;
     by_pso.reference = "pso";

@@ -23,6 +23,9 @@ struct TableOptions {
     std::optional<int> decimals;
     std::string caption;  // LaTeX caption
     std::string label;    // LaTeX \label{tab:<label>}; none when empty
+    // The verdict column of paper_table: the paired t-test (the paper's) or the Wilcoxon
+    // signed-rank test (which still answers when some runs have infinite cost).
+    bool wilcoxon_verdicts = false;
 };
 
 // A number as tables print it: "inf", "-inf", "n/a" for NaN.
