@@ -12,7 +12,7 @@ namespace starling::algorithms {
 
 namespace {
 
-constexpr double max_sigma = 1e3;
+constexpr double max_sigma = 2.0;  // unit-cube widths: folded samples are then near uniform
 constexpr double max_condition = 1e14;
 
 // Reflects a unit-cube coordinate into [0, 1]: a triangle wave of period 2.
@@ -81,7 +81,8 @@ Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_siz
     Matrix Z(n, lambda), Y(n, lambda), G(n, lambda);
     std::vector<double> f(lambda_size);
     std::vector<std::size_t> order;
-    Vector old_mean(n), y_w(n), step(n);
+    Vector old_mean(n), y_w(n), step(n), step_weights(mu);
+    bool seen_finite = false;
     std::deque<double> best_history;
 
     for (std::uint64_t generation = 0;; ++generation) {
@@ -102,35 +103,46 @@ Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_siz
         }
         detail::rank_by_fitness(f, order);
         if (std::isinf(f[order[0]])) {
-            // Nothing finite (all infeasible): the ranking is arbitrary and carries no
-            // information, so the mean, the paths and C stay as they are (a random walk of C
-            // would soon trip ConditionCov); only the step grows, by the flat-fitness rule,
-            // until the folded samples cover the box.
-            sigma = std::min(sigma * std::exp(0.2 + cs / ds), max_sigma);
+            // Nothing finite: the ranking is arbitrary and carries no information, so the
+            // mean, the paths and C stay as they are. Before this distribution has seen a
+            // finite value the step grows (flat-fitness rule) until the folded samples cover
+            // the box; after, the samples overshot the feasible region and the step shrinks.
+            const double factor = std::exp(0.2 + cs / ds);
+            sigma = seen_finite ? sigma / factor : std::min(sigma * factor, max_sigma);
             end_generation(run, initialized);
             if (run.should_stop()) return Outcome::run_stopped;
+            if (sigma * C.diagonal().cwiseSqrt().maxCoeff() < settings.tolerance_x)
+                return Outcome::converged;  // TolX
             continue;
         }
+        seen_finite = true;
 
-        // Mean, evolution paths, covariance, step size.
+        // Mean, evolution paths, covariance, step size. Recombination uses the selected
+        // samples with finite values only (an infinite one carries no ranking information),
+        // their weights renormalised.
+        Eigen::Index selected = 0;
+        while (selected < mu && std::isfinite(f[order[std::size_t(selected)]]))
+            ++selected;
+        step_weights.head(selected) = weights.head(selected) / weights.head(selected).sum();
+        const double step_mueff = 1.0 / step_weights.head(selected).squaredNorm();
         old_mean = mean;
         y_w.setZero();
-        for (Eigen::Index i = 0; i < mu; ++i)
-            y_w += weights[i] * Y.col(Eigen::Index(order[std::size_t(i)]));
+        for (Eigen::Index i = 0; i < selected; ++i)
+            y_w += step_weights[i] * Y.col(Eigen::Index(order[std::size_t(i)]));
         mean = old_mean + sigma * y_w;
-        ps = (1.0 - cs) * ps + std::sqrt(cs * (2.0 - cs) * mueff) * (inv_sqrt_C * y_w);
+        ps = (1.0 - cs) * ps + std::sqrt(cs * (2.0 - cs) * step_mueff) * (inv_sqrt_C * y_w);
         const double ps_norm = ps.norm();
         const bool h_sigma =
             ps_norm / std::sqrt(1.0 - std::pow(1.0 - cs, 2.0 * double(generation + 1))) <
             (1.4 + 2.0 / (dn + 1.0)) * chi_n;
         pc = (1.0 - cc) * pc;
-        if (h_sigma) pc += std::sqrt(cc * (2.0 - cc) * mueff) * y_w;
+        if (h_sigma) pc += std::sqrt(cc * (2.0 - cc) * step_mueff) * y_w;
         const double stall = h_sigma ? 0.0 : c1 * cc * (2.0 - cc);
         C *= 1.0 - c1 - cmu + stall;
         C.noalias() += c1 * pc * pc.transpose();
-        for (Eigen::Index i = 0; i < mu; ++i) {
+        for (Eigen::Index i = 0; i < selected; ++i) {
             const auto y = Y.col(Eigen::Index(order[std::size_t(i)]));
-            C.noalias() += (cmu * weights[i]) * y * y.transpose();
+            C.noalias() += (cmu * step_weights[i]) * y * y.transpose();
         }
         sigma *= std::exp(std::min(1.0, (cs / ds) * (ps_norm / chi_n - 1.0)));
         const double best = f[order[0]];

@@ -16,14 +16,21 @@
 // folds back in) and the folded point is what is evaluated, while the unfolded sample drives the
 // update. This is the idea of pycma's BoundTransform, piecewise linear instead of its quadratic
 // ends: nothing outside the box is ever evaluated, no penalty scale needs tuning, and an optimum
-// on a face stays reachable (it becomes the fold point). sigma is capped at 1000 unit-cube
-// widths so a flat landscape cannot overflow it.
+// on a face stays reachable (it becomes the fold point). sigma is capped at 2 unit-cube widths,
+// where the folded samples are already close to uniform in the box.
 //
-// Flat fitness (the best and the ceil(0.7 lambda)-th value equal): sigma grows by
-// exp(0.2 + c_sigma / d_sigma), as in Hansen's cmaes.m. A generation with no finite value at all
-// (every sample infeasible, +inf) carries no information: it changes nothing but sigma, which
-// grows by the same factor, so the folded samples soon cover the box uniformly until something
-// finite is found, and no stopping criterion can fire on a random walk of C.
+// Infinite costs (infeasible samples), two departures from the unconstrained algorithm:
+//  - recombination and the rank-mu update use only the selected samples with finite values,
+//    their weights renormalised (and mu_eff recomputed for the paths): an infinite sample's
+//    rank is arbitrary and carries no information;
+//  - a generation with no finite value changes nothing but sigma: before this distribution has
+//    seen a finite value, sigma grows by exp(0.2 + c_sigma / d_sigma) (Hansen's flat-fitness
+//    rule) until the samples cover the box; after, the samples overshot the feasible region
+//    and sigma shrinks by the same factor (TolX then ends a distribution lost outside it).
+// On christmas-ref (cartesian, 100500 evaluations, 5 seeds) these took the median final cost
+// from about 20000 (a random search once sigma had grown) to 6650, 5730 with IPOP.
+// Flat finite fitness (the best and the ceil(0.7 lambda)-th value equal) grows sigma by the same
+// factor, as in cmaes.m.
 //
 // Stopping and restarts. A run of the distribution ends on TolX (sigma times every coordinate's
 // spread and the evolution path below tolerance_x), TolFun (the best values of the last
