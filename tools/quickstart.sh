@@ -11,7 +11,7 @@ cd "$root"
 
 bash tools/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release
+cmake --build --preset release --target starling
 
 starling="$root/build/release/bin/starling"
 out="${1:-results/quick-$(date +%Y%m%d-%H%M%S)}"
