@@ -32,8 +32,7 @@ void load_plugin(const std::filesystem::path& file, Registry& registry) {
     const std::string path = (ec ? file : canonical).string();
     std::lock_guard lock(loader_mutex());
     if (registry.has_plugin(path)) return;
-    if (!std::filesystem::exists(path))
-        throw Error(fmt::format("plugin {}: file not found", path));
+    if (!std::filesystem::exists(path)) throw Error(fmt::format("plugin {}: file not found", path));
 
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
@@ -61,8 +60,8 @@ void load_plugin(const std::filesystem::path& file, Registry& registry) {
         refusal = fmt::format("plugin {}: built with C++ ABI '{}' but starling uses '{}'", path,
                               d->build_tag, STARLING_PLUGIN_BUILD_TAG);
     else if (std::string(d->framework_version) != STARLING_VERSION)
-        refusal = fmt::format("plugin {}: built against starling {} but this is starling {}",
-                              path, d->framework_version, STARLING_VERSION);
+        refusal = fmt::format("plugin {}: built against starling {} but this is starling {}", path,
+                              d->framework_version, STARLING_VERSION);
     if (!refusal.empty()) {
         dlclose(handle);
         throw Error(refusal);
@@ -106,8 +105,8 @@ std::vector<std::filesystem::path> plugin_path_from_environment() {
     std::size_t start = 0;
     while (start <= text.size()) {
         const auto colon = text.find(':', start);
-        const std::string part = text.substr(start, colon == std::string::npos ? std::string::npos
-                                                                                : colon - start);
+        const std::string part =
+            text.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
         if (!part.empty()) dirs.emplace_back(part);
         if (colon == std::string::npos) break;
         start = colon + 1;

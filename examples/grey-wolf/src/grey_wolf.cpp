@@ -15,7 +15,7 @@
 namespace grey_wolf {
 
 class GreyWolf {
-public:
+  public:
     explicit GreyWolf(std::size_t wolves) : wolves_(wolves) {}
     std::string name() const { return "gwo"; }
 
@@ -27,7 +27,8 @@ public:
 
         starling::Matrix X(D, M);
         for (Eigen::Index i = 0; i < M; ++i)
-            for (Eigen::Index d = 0; d < D; ++d) X(d, i) = rng.uniform(box.lower[d], box.upper[d]);
+            for (Eigen::Index d = 0; d < D; ++d)
+                X(d, i) = rng.uniform(box.lower[d], box.upper[d]);
         std::vector<double> f(wolves_);
         run.evaluate(X, f);
         run.end_initialization();
@@ -77,7 +78,7 @@ public:
         }
     }
 
-private:
+  private:
     std::size_t wolves_;
 };
 

@@ -10,7 +10,7 @@
 namespace template_plugin {
 
 class RandomSearch {
-public:
+  public:
     explicit RandomSearch(std::size_t batch) : batch_(batch) {}
     std::string name() const { return "random-search"; }
 
@@ -33,7 +33,7 @@ public:
         }
     }
 
-private:
+  private:
     std::size_t batch_;
 };
 

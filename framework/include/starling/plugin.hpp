@@ -27,17 +27,17 @@ struct PluginDescriptor {
 
 // The compiler/standard-library part of the stamp: a plugin built with another C++ ABI cannot
 // share std::string, std::function or Eigen types with the executable.
-#define STARLING_PLUGIN_BUILD_TAG                                                       \
+#define STARLING_PLUGIN_BUILD_TAG                                                     \
     "gcc-abi-" STARLING_STRINGIFY(__GXX_ABI_VERSION) "-cxx11abi-" STARLING_STRINGIFY( \
         _GLIBCXX_USE_CXX11_ABI)
 #define STARLING_STRINGIFY_INNER(x) #x
 #define STARLING_STRINGIFY(x) STARLING_STRINGIFY_INNER(x)
 
-#define STARLING_PLUGIN(plugin_name, register_function)                               \
-    extern "C" __attribute__((visibility("default"))) const ::starling::PluginDescriptor* \
-    starling_plugin_descriptor() {                                                    \
-        static const ::starling::PluginDescriptor descriptor{                         \
+#define STARLING_PLUGIN(plugin_name, register_function)                                    \
+    extern "C" __attribute__((visibility("default"))) const ::starling::PluginDescriptor*  \
+    starling_plugin_descriptor() {                                                         \
+        static const ::starling::PluginDescriptor descriptor{                              \
             STARLING_PLUGIN_ABI, STARLING_VERSION, STARLING_PLUGIN_BUILD_TAG, plugin_name, \
-            &register_function};                                                      \
-        return &descriptor;                                                           \
+            &register_function};                                                           \
+        return &descriptor;                                                                \
     }
