@@ -35,7 +35,6 @@ TEST_CASE("cartesian, phase-angle and spherical-chain all work on uav-path",
             Random random(nodes);
             const Bounds& box = encoding.genotype_bounds();
             Vector g(box.size()), x(problem.dimension());
-            std::size_t finite = 0;
             for (int trial = 0; trial < 200; ++trial) {
                 for (std::size_t d = 0; d < box.size(); ++d)
                     g[Eigen::Index(d)] =
@@ -46,9 +45,7 @@ TEST_CASE("cartesian, phase-angle and spherical-chain all work on uav-path",
                 REQUIRE(e.terms.size() == 4);
                 CHECK(e.terms[0].name == "F1");
                 CHECK(e.feasible == std::isfinite(e.fitness));
-                finite += e.feasible ? 1 : 0;
             }
-            (void)finite;
         }
     }
 }

@@ -136,8 +136,7 @@ TEST_CASE("a threat with a height can be overflown at the start", "[path_plannin
                       Catch::Contains("inside threat 1"));
 }
 
-TEST_CASE("every shipped scenario loads and has a feasible straight-ish start",
-          "[path_planning][scenario]") {
+TEST_CASE("every shipped scenario loads and resolves into a model", "[path_planning][scenario]") {
     const auto folder = testing::source_path("configs/scenarios");
     const bool have_dem =
         std::filesystem::exists(testing::shared_dir() / "data/ChrismasTerrain.tif");
