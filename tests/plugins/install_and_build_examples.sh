@@ -32,6 +32,7 @@ problems: [{name: sphere, dimension: 4}]
 algorithms: [{name: gwo, population: 20}, {name: spso, population: 20}]
 YAML
 "$starling" run "$work/with-plugin.yaml" --threads 1 --out "$work/with-plugin-results" | grep -q gwo
+"$starling" stats "$work/with-plugin-results" --reference spso | grep -q gwo
 
 echo "== a broken plugin is an error naming the file, and list still works =="
 if "$starling" --plugin "$work/nonexistent.so" run "$work/with-plugin.yaml" 2>"$work/err.txt"; then
