@@ -126,7 +126,7 @@ TEST_CASE("a run killed with SIGKILL resumes to the uninterrupted result",
     CHECK(results::read_json_file(killed / "manifest.json")["finished"].is_string());
 }
 
-TEST_CASE("--resume with a changed experiment file is refused", "[experiments][resume]") {
+TEST_CASE("resume: with a changed experiment file is refused", "[experiments][resume]") {
     testing::TemporaryDirectory tmp;
     const auto file = tmp / "small.yaml";
     testing::write_text(file,

@@ -188,7 +188,7 @@ TEST_CASE("an existing directory is never overwritten without --resume", "[exper
     CHECK_THROWS_WITH(run_into(e, tmp / "empty", 2), Catch::Contains("already holds results"));
 }
 
-TEST_CASE("--resume refuses another experiment and redoes nothing when complete",
+TEST_CASE("resume: refuses another experiment and redoes nothing when complete",
           "[experiments][runner]") {
     const Registry registry = testing::test_registry();
     const Experiment e = testing::parse_text(two_problems, registry);
@@ -216,7 +216,7 @@ TEST_CASE("--resume refuses another experiment and redoes nothing when complete"
     CHECK(read_text(dir / "runs.jsonl") == jsonl);
 }
 
-TEST_CASE("--resume drops a torn last line and redoes only the unfinished runs",
+TEST_CASE("resume: drops a torn last line and redoes only the unfinished runs",
           "[experiments][runner]") {
     const Registry registry = testing::test_registry();
     const Experiment e = testing::parse_text(two_problems, registry);
