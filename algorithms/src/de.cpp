@@ -21,6 +21,7 @@ De::De(const ParameterSet& p)
     : De(Settings{std::size_t(p.integer("population")), p.real("F"), p.real("CR")}) {}
 
 void De::optimize(Run& run) const {
+    detail::require_coordinates(run, "de");
     const auto D = Eigen::Index(run.dimension());
     const std::size_t N = settings_.population;
     const auto NN = Eigen::Index(N);

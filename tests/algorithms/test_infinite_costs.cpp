@@ -137,3 +137,26 @@ TEST_CASE("every optimizer escapes an all-infeasible start", "[algorithms][infin
     INFO(a.algorithm);
     CHECK(infeasible_starts >= 3);  // the plateau is really what is being tested
 }
+
+TEST_CASE("a problem without variables is refused or solved, never a crash",
+          "[algorithms][degenerate]") {
+    struct Empty {
+        Bounds box = Bounds::uniform(0, 0.0, 1.0);
+        std::string name() const { return "empty"; }
+        std::size_t dimension() const { return 0; }
+        const Bounds& bounds() const { return box; }
+        double evaluate(std::span<const double>) const { return 1.0; }
+    };
+    const std::string name =
+        GENERATE(as<std::string>{}, "pso", "qpso", "ga", "de", "abc", "cmaes", "lshade");
+    INFO(name);
+    const Overrides small = name == "cmaes" || name == "lshade"
+                                ? Overrides{}
+                                : Overrides{{"population", std::int64_t(10)}};
+    try {
+        const RunResult r = run_checked(Empty{}, make_algorithm(name, small), evaluations(50), 1);
+        CHECK(r.evaluations <= 50);
+    } catch (const Error& e) {
+        CHECK_THAT(std::string(e.what()), Catch::Contains("no coordinates"));
+    }
+}
