@@ -19,6 +19,11 @@ target_compile_options(starling_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
                                                    $<$<BOOL:${STARLING_WERROR}>:-Werror>)
 if(STARLING_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # Under -fsanitize=address Eigen stops trusting malloc's 16-byte alignment and switches to its
+  # own aligned allocator, so Eigen objects made inside an uninstrumented library (Debian's
+  # libpagmo: cmaes, xnes) are freed the wrong way by our code and crash. glibc's and ASan's
+  # malloc both return 16-byte-aligned blocks on 64-bit Linux: say so, for every target alike.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
