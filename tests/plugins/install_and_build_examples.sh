@@ -21,7 +21,10 @@ for example in plugin-template grey-wolf; do
 done
 
 echo "== STARLING_PLUGIN_PATH =="
-STARLING_PLUGIN_PATH="$work/grey-wolf" "$starling" list algorithms | grep -q '^  gwo '
+# (Outputs go to files before grep: `grep -q` in a pipe would close it early, and the writer's
+# SIGPIPE fails the pipeline under pipefail.)
+STARLING_PLUGIN_PATH="$work/grey-wolf" "$starling" list algorithms >"$work/list.txt"
+grep -q '^  gwo ' "$work/list.txt"
 
 echo "== plugins: in an experiment file =="
 cat > "$work/with-plugin.yaml" <<YAML
@@ -31,13 +34,16 @@ termination: {evaluations: 2000}
 problems: [{name: sphere, dimension: 4}]
 algorithms: [{name: gwo, population: 20}, {name: spso, population: 20}]
 YAML
-"$starling" run "$work/with-plugin.yaml" --threads 1 --out "$work/with-plugin-results" | grep -q gwo
-"$starling" stats "$work/with-plugin-results" --reference spso | grep -q gwo
+"$starling" run "$work/with-plugin.yaml" --threads 1 --out "$work/with-plugin-results" >"$work/run.txt"
+grep -q gwo "$work/run.txt"
+"$starling" stats "$work/with-plugin-results" --reference spso >"$work/stats.txt"
+grep -q gwo "$work/stats.txt"
 
 echo "== a broken plugin is an error naming the file, and list still works =="
 if "$starling" --plugin "$work/nonexistent.so" run "$work/with-plugin.yaml" 2>"$work/err.txt"; then
   echo "expected a failure"; exit 1
 fi
 grep -q "nonexistent.so" "$work/err.txt"
-"$starling" --plugin "$work/nonexistent.so" list algorithms 2>/dev/null | grep -q spso
+"$starling" --plugin "$work/nonexistent.so" list algorithms >"$work/list2.txt" 2>/dev/null
+grep -q spso "$work/list2.txt"
 echo "all plugin checks passed"
