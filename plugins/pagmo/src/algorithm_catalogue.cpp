@@ -35,6 +35,22 @@ unsigned as_unsigned(const ParameterSet& p, const std::string& name) {
     return unsigned(p.integer(name));
 }
 
+// The convergence tests and restart rule the bridge applies to pagmo's evolution strategies
+// (cmaes, xnes) in place of pagmo's own tolerances.
+ParameterSpec ftol_parameter() {
+    return real_parameter("ftol", 1e-6, 0.0, 1e300,
+                          "converged when best and worst fitness of a generation differ by less");
+}
+ParameterSpec xtol_parameter() {
+    return real_parameter("xtol", 1e-6, 0.0, 1e300,
+                          "converged when every individual is closer than this to the best");
+}
+ParameterSpec restart_parameter() {
+    return boolean_parameter(
+        "restart", true,
+        "on convergence start again from a new random population (false: end the run)");
+}
+
 ParameterSpec population_parameter(std::int64_t default_size, std::int64_t minimum,
                                    const std::string& what) {
     return integer_parameter("population", default_size, double(minimum), 1e7, what);
@@ -310,19 +326,14 @@ std::vector<AlgorithmRecipe> build_catalogue() {
                            "rank-mu learning rate; -1: pagmo's default formula"),
             real_parameter("sigma0", 0.5, 1e-12, 1e6,
                            "initial step size, relative to each genotype range"),
-            real_parameter("ftol", 1e-6, 0.0, 1e300,
-                           "converged when best and worst fitness of a generation differ by "
-                           "less"),
-            real_parameter("xtol", 1e-6, 0.0, 1e300,
-                           "converged when every individual is closer than this to the best"),
+            ftol_parameter(),
+            xtol_parameter(),
             boolean_parameter("force_bounds", true,
                               "clamp samples into the box inside pagmo; false: pagmo keeps "
                               "out-of-box samples and the bridge evaluates their projection, "
                               "where the flat fitness beyond the boundary can trap the mean "
                               "outside the box (docs/pagmo.md)"),
-            boolean_parameter("restart", true,
-                              "on convergence start again from a new random population (false: "
-                              "end the run)"),
+            restart_parameter(),
         },
         Schedule::per_generation,
         {},
@@ -352,17 +363,12 @@ std::vector<AlgorithmRecipe> build_catalogue() {
                            "covariance learning rate; -1: pagmo's default formula"),
             real_parameter("sigma0", -1.0, -1.0, 1.0,
                            "initial step size relative to each genotype range; -1: 0.5"),
-            real_parameter("ftol", 1e-6, 0.0, 1e300,
-                           "converged when best and worst fitness of a generation differ by "
-                           "less"),
-            real_parameter("xtol", 1e-6, 0.0, 1e300,
-                           "converged when every individual is closer than this to the best"),
+            ftol_parameter(),
+            xtol_parameter(),
             boolean_parameter("force_bounds", true,
                               "clamp samples into the box inside pagmo; false: out-of-box "
                               "samples are evaluated at their projection (docs/pagmo.md)"),
-            boolean_parameter("restart", true,
-                              "on convergence start again from a new random population (false: "
-                              "end the run)"),
+            restart_parameter(),
         },
         Schedule::per_generation,
         {},
