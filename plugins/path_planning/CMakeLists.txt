@@ -2,9 +2,11 @@
 # sense: its own library, registered through the registry like a third party's, with GDAL for
 # the terrain. Nothing in framework/ knows it.
 find_package(GDAL REQUIRED)
+find_package(LibKML REQUIRED)  # Debian's libkml-dev: writing the Google Earth mission file
 
 add_library(starling_path_planning
   src/georeference.cpp
+  src/geographic_frame.cpp
   src/terrain.cpp
   src/dem_loader.cpp
   src/builtin_terrain.cpp
@@ -16,6 +18,13 @@ add_library(starling_path_planning
   src/uav_path_problem.cpp
   src/path_operators.cpp
   src/genotype_table.cpp
+  src/mission.cpp
+  src/mission_files/mission_files.cpp
+  src/mission_files/waypoints_file.cpp
+  src/mission_files/qgc_plan_file.cpp
+  src/mission_files/kml_file.cpp
+  src/mission_files/geojson_file.cpp
+  src/mission_files/csv_file.cpp
   src/command_plan.cpp
   src/command_evaluate.cpp
   src/register.cpp
@@ -26,7 +35,9 @@ target_include_directories(starling_path_planning PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(starling_path_planning
   PUBLIC starling::framework
-  PRIVATE GDAL::GDAL Boost::program_options starling_warnings)
+  PRIVATE GDAL::GDAL kmldom kmlengine kmlbase Boost::program_options starling_warnings)
+# libkml's headers include each other as <kml/...> and are not warning-clean.
+target_include_directories(starling_path_planning SYSTEM PRIVATE ${LIBKML_INCLUDE_DIRS}/..)
 
 starling_builtin_plugin(TARGET starling_path_planning
                         REGISTER starling::path_planning::register_components)

@@ -144,3 +144,58 @@ TEST_CASE("plan and evaluate explain themselves and reject bad input",
     CHECK(not_number.status == 1);
     CHECK_THAT(not_number.err, Catch::Contains("line 2") && Catch::Contains("oops"));
 }
+
+TEST_CASE(
+    "starling plan exports a latitude/longitude scenario on the Christmas Island DEM in "
+    "all five formats",
+    "[path_planning][commands][mission]") {
+    if (testing::require_shared_file("data/ChrismasTerrain.tif").empty()) return;
+    testing::TemporaryFolder folder;
+    const auto out = folder.path() / "mission";
+    std::string exports;
+    for (const char* extension : {"waypoints", "plan", "kml", "geojson", "csv"})
+        exports += " --export '" + (out / "m.").string() + extension + "'";
+    const Outcome o = run_starling(
+        "plan configs/scenarios/christmas-geo.yaml --set population=60 --set iterations=20 "
+        "--takeoff 30 --finish land" +
+            exports,
+        folder);
+    INFO(o.out << o.err);
+    REQUIRE((o.status == 0 || o.status == 3));
+    for (const char* extension : {"waypoints", "plan", "kml", "geojson", "csv"}) {
+        INFO(extension);
+        CHECK(std::filesystem::file_size(out / (std::string("m.") + extension)) > 100);
+    }
+    CHECK_FALSE(std::filesystem::exists(out / "m.kml.partial"));
+    // The scenario's start and goal (configs/scenarios/christmas-geo.yaml), to 1e-7 degrees.
+    const testing::CsvTable csv = testing::read_csv(out / "m.csv");
+    REQUIRE(csv.rows.size() >= 2);
+    CHECK(csv.number(0, "latitude") == Approx(-10.50354).margin(1e-7));
+    CHECK(csv.number(0, "longitude") == Approx(105.61515).margin(1e-7));
+    CHECK(csv.number(csv.rows.size() - 1, "latitude") == Approx(-10.47453).margin(1e-7));
+    CHECK(csv.number(csv.rows.size() - 1, "longitude") == Approx(105.65164).margin(1e-7));
+    CHECK(csv.number(0, "agl_m") == Approx(150.0));
+    const std::string waypoints = slurp(out / "m.waypoints");
+    CHECK_THAT(waypoints, Catch::StartsWith("QGC WPL 110\n0\t1\t0\t16\t"));
+    const nlohmann::json plan = nlohmann::json::parse(slurp(out / "m.plan"));
+    CHECK(plan["mission"]["items"].front()["command"] == 22);
+    CHECK(plan["mission"]["items"].back()["command"] == 21);
+    CHECK(plan["geoFence"]["circles"].size() == 3);
+
+    // Mistakes are caught before any planning.
+    const Outcome bad = run_starling(
+        "plan configs/scenarios/christmas-geo.yaml --export '" + (out / "m.gpx").string() + "'",
+        folder);
+    CHECK(bad.status == 1);
+    CHECK_THAT(bad.err, Catch::Contains("m.gpx") && Catch::Contains(".waypoints"));
+    CHECK_THAT(bad.out, !Catch::Contains("evaluations"));
+    const Outcome frame = run_starling(
+        "plan configs/scenarios/christmas-geo.yaml --altitude-frame agl --export m.kml", folder);
+    CHECK(frame.status == 1);
+    CHECK_THAT(frame.err, Catch::Contains("--altitude-frame") && Catch::Contains("terrain"));
+    const Outcome nowhere = run_starling(
+        "plan configs/scenarios/synthetic-1.yaml --export '" + (out / "n.kml").string() + "'",
+        folder);
+    CHECK(nowhere.status == 1);
+    CHECK_THAT(nowhere.err, Catch::Contains("synthetic-1.yaml") && Catch::Contains("origin"));
+}

@@ -4,6 +4,8 @@
 
 #include "starling/error.hpp"
 #include "starling/experiment.hpp"
+#include "starling/path_planning/geographic_frame.hpp"
+#include "starling/path_planning/mission_files.hpp"
 #include "starling/path_planning/uav_path_problem.hpp"
 #include "starling/solve.hpp"
 
@@ -107,6 +109,44 @@ void write_outputs(const std::filesystem::path& folder, const AnyProblem& proble
     if (!json || !meta) throw Error(fmt::format("cannot write into {}", folder.string()));
 }
 
+// The mission options of the command line, checked before any planning is done.
+struct ExportRequest {
+    std::vector<std::filesystem::path> files;
+    MissionOptions options;
+};
+
+ExportRequest read_export_request(const po::variables_map& vm) {
+    ExportRequest r;
+    if (vm.count("export"))
+        for (const std::string& f : vm["export"].as<std::vector<std::string>>()) {
+            if (!mission_format_of(f))
+                throw Error(fmt::format(
+                    "--export '{}': unknown format '{}'; the extension picks "
+                    "it, one of {}",
+                    f, std::filesystem::path(f).extension().string(), mission_format_list()));
+            r.files.emplace_back(f);
+        }
+    MissionOptions& o = r.options;
+    o.altitude_frame =
+        parse_altitude_frame(vm["altitude-frame"].as<std::string>(), "--altitude-frame");
+    o.finish = parse_mission_finish(vm["finish"].as<std::string>(), "--finish");
+    o.vehicle = parse_vehicle_type(vm["vehicle"].as<std::string>(), "--vehicle");
+    o.firmware = parse_firmware(vm["firmware"].as<std::string>(), "--firmware");
+    if (vm.count("takeoff")) {
+        o.takeoff_altitude = vm["takeoff"].as<double>();
+        if (!(*o.takeoff_altitude > 0.0) || !std::isfinite(*o.takeoff_altitude))
+            throw Error(
+                fmt::format("--takeoff {}: expected metres above home, > 0", *o.takeoff_altitude));
+    }
+    o.cruise_speed = vm["cruise-speed"].as<double>();
+    o.hover_speed = vm["hover-speed"].as<double>();
+    if (!(o.cruise_speed > 0.0) || !std::isfinite(o.cruise_speed))
+        throw Error(fmt::format("--cruise-speed {}: expected m/s, > 0", o.cruise_speed));
+    if (!(o.hover_speed > 0.0) || !std::isfinite(o.hover_speed))
+        throw Error(fmt::format("--hover-speed {}: expected m/s, > 0", o.hover_speed));
+    return r;
+}
+
 }  // namespace
 
 AnyProblem make_registered_problem(const Registry& registry, const std::string& scenario,
@@ -138,6 +178,25 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
                        "write path.csv, plan.json and problem.json here")(
         "quiet,q", "print only the summary line")("scenario", po::value<std::string>(),
                                                   "the scenario file (YAML)");
+    po::options_description mission_options("mission export (docs/missions.md)");
+    mission_options.add_options()(
+        "export,x", po::value<std::vector<std::string>>()->composing(),
+        "write the path as a mission file; repeatable. The extension picks "
+        "the format: .waypoints (Mission Planner), .plan (QGroundControl), "
+        ".kml (Google Earth), .geojson (QGIS), .csv")(
+        "altitude-frame", po::value<std::string>()->default_value("relative"),
+        "altitudes in the mission items: relative (to home), terrain (above ground) or amsl")(
+        "takeoff", po::value<double>(),
+        "start with a take-off item climbing to ALT metres above home")(
+        "finish", po::value<std::string>()->default_value("none"),
+        "end with: land (at the goal), rtl (return to launch) or none")(
+        "vehicle", po::value<std::string>()->default_value("copter"), "copter or plane")(
+        "firmware", po::value<std::string>()->default_value("ardupilot"), "ardupilot or px4")(
+        "cruise-speed", po::value<double>()->default_value(15.0),
+        "m/s, QGroundControl's time estimate (planes)")(
+        "hover-speed", po::value<double>()->default_value(5.0),
+        "m/s, QGroundControl's time estimate (copters)");
+    options.add(mission_options);
     po::positional_options_description positional;
     positional.add("scenario", 1);
     po::variables_map vm;
@@ -157,8 +216,20 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
     const std::string scenario = vm["scenario"].as<std::string>();
     const std::string mode = vm.count("mode") ? vm["mode"].as<std::string>() : "";
     const std::size_t nodes = vm.count("nodes") ? vm["nodes"].as<std::size_t>() : 0;
+    const ExportRequest export_request = read_export_request(vm);
     const AnyProblem problem = make_registered_problem(registry, scenario, mode, nodes);
     const auto* path_problem = problem.extract<UavPathProblem>();
+    if (!export_request.files.empty()) {
+        // Before planning: a terrain with no place on Earth cannot give a mission.
+        if (!path_problem) throw Error("--export needs a uav-path problem");
+        const PathModel& m = path_problem->model();
+        try {
+            GeographicFrame check(*m.terrain, m.mode);
+        } catch (const Error& e) {
+            throw Error(
+                fmt::format("--export: scenario '{}': {}", m.scenario_file.string(), e.what()));
+        }
+    }
 
     const std::string algorithm_name = vm["algorithm"].as<std::string>();
     const AlgorithmEntry& algorithm = registry.algorithm(algorithm_name);
@@ -246,6 +317,23 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
         if (!vm.count("quiet"))
             fmt::print("wrote {}, {}, {}\n", (out / "path.csv").string(),
                        (out / "plan.json").string(), (out / "problem.json").string());
+    }
+    if (!export_request.files.empty()) {
+        const Mission mission = build_mission(
+            path_problem->model(),
+            path_problem->path(std::span<const double>(result.best_decision.data(),
+                                                       std::size_t(result.best_decision.size()))),
+            export_request.options, result.best_fitness, result.evaluation.feasible);
+        for (const auto& file : export_request.files) {
+            write_mission(mission, file);
+            if (!vm.count("quiet"))
+                fmt::print("wrote {} ({} items, altitudes {})\n", file.string(),
+                           mission.items.size(), to_string(export_request.options.altitude_frame));
+        }
+        if (!result.evaluation.feasible)
+            fmt::print(stderr,
+                       "warning: the exported path is INFEASIBLE (it breaks a constraint of the "
+                       "scenario); do not fly it\n");
     }
     return result.evaluation.feasible ? 0 : 3;
 }

@@ -1,6 +1,7 @@
 #include "starling/path_planning/path_model.hpp"
 
 #include "starling/error.hpp"
+#include "starling/path_planning/geographic_frame.hpp"
 
 #include <fmt/format.h>
 
@@ -59,19 +60,53 @@ class UnitConversion {
     double rows_ = 0.0;
 };
 
-std::string describe_point(const std::array<double, 3>& p, const std::string& unit) {
-    return fmt::format("({:.6g} {}, {:.6g} {}, {:.6g} m above ground)", p[0], unit, p[1], unit,
-                       p[2]);
+std::string describe_position(const std::array<double, 3>& p, const std::string& unit,
+                              const std::optional<GeographicPoint>& given) {
+    const std::string place =
+        given ? fmt::format("latitude {:.8f}, longitude {:.8f} (map {:.6g} {}, {:.6g} {})",
+                            given->latitude, given->longitude, p[0], unit, p[1], unit)
+              : fmt::format("{:.6g} {}, {:.6g} {}", p[0], unit, p[1], unit);
+    return fmt::format("({}, {:.6g} m above ground)", place, p[2]);
 }
 
-void check_endpoint(const PathModel& m, const std::array<double, 3>& p, const Where& where) {
+// Turns the scenario's geographic positions into the mode's plane; built only when a scenario
+// uses latitude/longitude, so that terrain with no place on Earth stays usable otherwise.
+class GeographicInput {
+  public:
+    GeographicInput(const Terrain& terrain, CostMode mode, std::string file)
+        : terrain_(terrain), mode_(mode), file_(std::move(file)) {}
+
+    std::array<double, 2> plane(const GeographicPoint& point, const std::string& key) {
+        try {
+            if (!frame_) frame_.emplace(terrain_, mode_);
+            return frame_->to_plane(point);
+        } catch (const ConfigError&) {
+            throw;
+        } catch (const Error& e) {
+            throw ConfigError({file_, key}, e.what());
+        }
+    }
+
+  private:
+    const Terrain& terrain_;
+    CostMode mode_;
+    std::string file_;
+    std::optional<GeographicFrame> frame_;
+};
+
+void check_endpoint(const PathModel& m, const std::array<double, 3>& p, const Where& where,
+                    const std::optional<GeographicPoint>& given) {
     const std::string unit = m.xy_unit();
+    const auto describe_point = [&](const std::array<double, 3>& q, const std::string& u) {
+        return describe_position(q, u, given);
+    };
     if (!(p[0] >= m.x_min && p[0] <= m.x_max && p[1] >= m.y_min && p[1] <= m.y_max))
-        throw ConfigError(
-            where, fmt::format("{} lies off the map: x must be within [{:.6g}, {:.6g}] "
-                               "and y within [{:.6g}, {:.6g}] {} in {} mode",
-                               describe_point(p, unit), m.x_min, m.x_max, m.y_min, m.y_max, unit,
-                               to_string(m.mode)));
+        throw ConfigError(where,
+                          fmt::format("{} lies off the {}: x must be within [{:.6g}, {:.6g}] "
+                                      "and y within [{:.6g}, {:.6g}] {} in {} mode",
+                                      describe_point(p, unit),
+                                      m.terrain->origin().kind == TerrainKind::dem ? "DEM" : "map",
+                                      m.x_min, m.x_max, m.y_min, m.y_max, unit, to_string(m.mode)));
     if (!(p[2] > 0.0))
         throw ConfigError(where, fmt::format("{} is not above the ground: its height above "
                                              "ground must be > 0",
@@ -181,10 +216,15 @@ std::shared_ptr<const PathModel> build_path_model(const Scenario& s, std::option
         m->y_min = 0.0;
         m->y_max = t.depth();
     }
-    const auto start_xy = convert.point(s.start[0], s.start[1]);
-    const auto goal_xy = convert.point(s.goal[0], s.goal[1]);
-    m->start = {start_xy[0], start_xy[1], s.start[2]};
-    m->goal = {goal_xy[0], goal_xy[1], s.goal[2]};
+    GeographicInput geographic(t, m->mode, s.file.string());
+    const auto place = [&](double x, double y, const std::optional<GeographicPoint>& given,
+                           const std::string& key) {
+        return given ? geographic.plane(*given, key) : convert.point(x, y);
+    };
+    const auto start_xy = place(s.start.x, s.start.y, s.start.geographic, "start");
+    const auto goal_xy = place(s.goal.x, s.goal.y, s.goal.geographic, "goal");
+    m->start = {start_xy[0], start_xy[1], s.start.height};
+    m->goal = {goal_xy[0], goal_xy[1], s.goal.height};
     m->altitude_min = s.altitude_min;
     m->altitude_max = s.altitude_max;
 
@@ -201,12 +241,28 @@ std::shared_ptr<const PathModel> build_path_model(const Scenario& s, std::option
     m->climb_threshold = c.climb_threshold;
     m->ground_clearance = c.ground_clearance.value_or(m->drone_size);
 
-    for (const ThreatSpec& spec : s.threats) {
+    for (std::size_t i = 0; i < s.threats.size(); ++i) {
+        const ThreatSpec& spec = s.threats[i];
+        const std::string key = fmt::format("threats[{}]", i);
         Threat threat;
-        const auto xy = convert.point(spec.x, spec.y);
+        const auto xy = place(spec.x, spec.y, spec.geographic, key);
         threat.x = xy[0];
         threat.y = xy[1];
         threat.radius = convert.length(spec.radius);
+        if (spec.geographic) {
+            // A centre given in degrees far off the map is a mistake (latitude and longitude
+            // swapped, a sign lost), not a threat: it could not touch the path.
+            const double dx = std::max({m->x_min - threat.x, 0.0, threat.x - m->x_max});
+            const double dy = std::max({m->y_min - threat.y, 0.0, threat.y - m->y_max});
+            if (std::hypot(dx, dy) > threat.radius)
+                throw ConfigError(
+                    {s.file.string(), key},
+                    fmt::format("threat at latitude {:.8f}, longitude {:.8f} (map {:.6g}, {:.6g} "
+                                "{}) lies outside the {} by more than its radius",
+                                spec.geographic->latitude, spec.geographic->longitude, threat.x,
+                                threat.y, m->xy_unit(),
+                                t.origin().kind == TerrainKind::dem ? "DEM" : "map"));
+        }
         threat.height = spec.height;
         if (spec.height) {
             // The ground at the centre, with the centre clamped onto the map.
@@ -217,8 +273,8 @@ std::shared_ptr<const PathModel> build_path_model(const Scenario& s, std::option
         m->threats.push_back(threat);
     }
 
-    check_endpoint(*m, m->start, {s.file.string(), "start"});
-    check_endpoint(*m, m->goal, {s.file.string(), "goal"});
+    check_endpoint(*m, m->start, {s.file.string(), "start"}, s.start.geographic);
+    check_endpoint(*m, m->goal, {s.file.string(), "goal"}, s.goal.geographic);
     if (m->start == m->goal) throw ConfigError({s.file.string(), "goal"}, "the goal is the start");
     return m;
 }

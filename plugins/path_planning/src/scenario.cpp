@@ -82,13 +82,54 @@ std::array<double, N> reals(const YAML::Node& node, const Where& where, const ch
     return out;
 }
 
+// latitude and longitude (WGS84 decimal degrees) of a mapping that has them.
+GeographicPoint read_latitude_longitude(const YAML::Node& node, const Where& where,
+                                        double latitude_limit = 90.0) {
+    if (!node["latitude"] || !node["longitude"])
+        throw ConfigError(where, "give both 'latitude' and 'longitude' (WGS84 decimal degrees)");
+    return {
+        real(node["latitude"], where.child("latitude"), {-latitude_limit, false, latitude_limit}),
+        real(node["longitude"], where.child("longitude"), {-180.0, false, 180.0})};
+}
+
+// A built-in terrain's origin. Within +-85 degrees: its local transverse Mercator needs it.
 GeographicPoint geographic_point(const YAML::Node& node, const Where& where) {
     require_map(node, where);
     check_keys(node, {"latitude", "longitude"}, where);
-    if (!node["latitude"] || !node["longitude"])
-        throw ConfigError(where, "give both 'latitude' and 'longitude' (degrees)");
-    return {real(node["latitude"], where.child("latitude"), {-85.0, false, 85.0}),
-            real(node["longitude"], where.child("longitude"), {-180.0, false, 180.0})};
+    return read_latitude_longitude(node, where, 85.0);
+}
+
+// start / goal: [x, y, height], {x, y, height} or {latitude, longitude, height}.
+EndpointSpec parse_endpoint(const YAML::Node& node, const Where& where) {
+    EndpointSpec e;
+    if (node.IsSequence()) {
+        const auto xyz = reals<3>(node, where, "x, y, height above ground");
+        e.x = xyz[0];
+        e.y = xyz[1];
+        e.height = xyz[2];
+        return e;
+    }
+    if (!node.IsMap())
+        throw ConfigError(where,
+                          "expected [x, y, height], {x, y, height} or {latitude, longitude, "
+                          "height} (height above the ground, metres)");
+    const bool geographic = node["latitude"] || node["longitude"];
+    if (geographic) {
+        check_keys(node, {"latitude", "longitude", "height"}, where);
+        e.geographic = read_latitude_longitude(node, where);
+    } else {
+        check_keys(node, {"x", "y", "height"}, where);
+        for (const char* key : {"x", "y"})
+            if (!node[key])
+                throw ConfigError(where, fmt::format("missing '{}' (or give latitude and "
+                                                     "longitude instead of x and y)",
+                                                     key));
+        e.x = real(node["x"], where.child("x"));
+        e.y = real(node["y"], where.child("y"));
+    }
+    if (!node["height"]) throw ConfigError(where, "missing 'height' (metres above the ground)");
+    e.height = real(node["height"], where.child("height"));
+    return e;
 }
 
 TerrainSpec parse_terrain(const YAML::Node& node, const Where& where, const fs::path& folder) {
@@ -140,12 +181,21 @@ TerrainSpec parse_terrain(const YAML::Node& node, const Where& where, const fs::
 
 ThreatSpec parse_threat(const YAML::Node& node, const Where& where) {
     require_map(node, where);
-    check_keys(node, {"x", "y", "radius", "height"}, where);
-    for (const char* key : {"x", "y", "radius"})
-        if (!node[key]) throw ConfigError(where, fmt::format("a threat needs '{}'", key));
     ThreatSpec t;
-    t.x = real(node["x"], where.child("x"));
-    t.y = real(node["y"], where.child("y"));
+    if (node["latitude"] || node["longitude"]) {
+        check_keys(node, {"latitude", "longitude", "radius", "height"}, where);
+        t.geographic = read_latitude_longitude(node, where);
+    } else {
+        check_keys(node, {"x", "y", "radius", "height"}, where);
+        for (const char* key : {"x", "y"})
+            if (!node[key])
+                throw ConfigError(where, fmt::format("a threat needs '{}' (or latitude and "
+                                                     "longitude instead of x and y)",
+                                                     key));
+        t.x = real(node["x"], where.child("x"));
+        t.y = real(node["y"], where.child("y"));
+    }
+    if (!node["radius"]) throw ConfigError(where, "a threat needs 'radius'");
     t.radius = real(node["radius"], where.child("radius"), {0.0, true});
     if (node["height"] && !node["height"].IsNull())
         t.height = real(node["height"], where.child("height"), {0.0, true});
@@ -236,10 +286,11 @@ Scenario load_scenario(const std::filesystem::path& path) {
         s.terrain = parse_terrain(root["terrain"], top.child("terrain"), file.parent_path());
     for (const char* key : {"start", "goal"})
         if (!root[key])
-            throw ConfigError(top,
-                              fmt::format("missing key '{}' ([x, y, height above ground])", key));
-    s.start = reals<3>(root["start"], top.child("start"), "x, y, height above ground");
-    s.goal = reals<3>(root["goal"], top.child("goal"), "x, y, height above ground");
+            throw ConfigError(top, fmt::format("missing key '{}' ([x, y, height above ground] "
+                                               "or {{latitude, longitude, height}})",
+                                               key));
+    s.start = parse_endpoint(root["start"], top.child("start"));
+    s.goal = parse_endpoint(root["goal"], top.child("goal"));
     if (root["nodes"]) s.nodes = std::size_t(whole(root["nodes"], top.child("nodes"), 3.0));
     if (root["altitude"]) {
         const auto where = top.child("altitude");

@@ -32,11 +32,23 @@ struct TerrainSpec {
     FlatTerrainOptions flat;
 };
 
-// A vertical cylinder the path must keep clear of. height: its top above the ground at its
-// centre, in metres; none means it reaches up without limit (as in the paper).
+// An end of the path as the scenario gives it: x and y in the scenario's units, or WGS84
+// latitude/longitude (`geographic`; x and y are then unused), and the height above the ground in
+// metres.
+struct EndpointSpec {
+    double x = 0.0;
+    double y = 0.0;
+    std::optional<GeographicPoint> geographic;
+    double height = 0.0;
+};
+
+// A vertical cylinder the path must keep clear of, centred on (x, y) in the scenario's units or
+// on `geographic`. radius: scenario units. height: its top above the ground at its centre, in
+// metres; none means it reaches up without limit (as in the paper).
 struct ThreatSpec {
     double x = 0.0;
     double y = 0.0;
+    std::optional<GeographicPoint> geographic;
     double radius = 0.0;
     std::optional<double> height;
 };
@@ -62,8 +74,8 @@ struct Scenario {
     CostMode mode = CostMode::safe;
     Units units = Units::metre;
     TerrainSpec terrain;
-    std::array<double, 3> start{};  // x, y, height above ground (m)
-    std::array<double, 3> goal{};
+    EndpointSpec start;
+    EndpointSpec goal;
     std::size_t nodes = 12;       // path points including start and goal (the paper's n)
     double altitude_min = 100.0;  // h_min, metres above ground
     double altitude_max = 200.0;  // h_max

@@ -1,0 +1,237 @@
+#include "starling/path_planning/mission.hpp"
+
+#include "starling/error.hpp"
+#include "starling/path_planning/geographic_frame.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace starling::path_planning {
+
+namespace {
+
+template <class Enum, std::size_t N>
+Enum parse_name(const std::string& text, const std::string& option,
+                const std::array<Enum, N>& values) {
+    std::string names;
+    for (Enum v : values) {
+        if (to_string(v) == text) return v;
+        names += (names.empty() ? "" : ", ") + to_string(v);
+    }
+    throw Error(fmt::format("{} '{}': expected one of: {}", option, text, names));
+}
+
+// Outline points per threat: a 5 degree step keeps the polygon within 0.1 % of the circle.
+constexpr std::size_t outline_points = 72;
+// Path points closer than this (metres, horizontally and vertically) are one waypoint.
+constexpr double duplicate_tolerance = 0.01;
+
+}  // namespace
+
+std::string to_string(AltitudeFrame frame) {
+    switch (frame) {
+        case AltitudeFrame::relative:
+            return "relative";
+        case AltitudeFrame::terrain:
+            return "terrain";
+        case AltitudeFrame::amsl:
+            return "amsl";
+    }
+    return "?";
+}
+std::string to_string(MissionFinish finish) {
+    switch (finish) {
+        case MissionFinish::none:
+            return "none";
+        case MissionFinish::land:
+            return "land";
+        case MissionFinish::rtl:
+            return "rtl";
+    }
+    return "?";
+}
+std::string to_string(VehicleType vehicle) {
+    return vehicle == VehicleType::plane ? "plane" : "copter";
+}
+std::string to_string(Firmware firmware) {
+    return firmware == Firmware::px4 ? "px4" : "ardupilot";
+}
+
+AltitudeFrame parse_altitude_frame(const std::string& text, const std::string& option) {
+    return parse_name(
+        text, option,
+        std::array{AltitudeFrame::relative, AltitudeFrame::terrain, AltitudeFrame::amsl});
+}
+MissionFinish parse_mission_finish(const std::string& text, const std::string& option) {
+    return parse_name(text, option,
+                      std::array{MissionFinish::land, MissionFinish::rtl, MissionFinish::none});
+}
+VehicleType parse_vehicle_type(const std::string& text, const std::string& option) {
+    return parse_name(text, option, std::array{VehicleType::copter, VehicleType::plane});
+}
+Firmware parse_firmware(const std::string& text, const std::string& option) {
+    return parse_name(text, option, std::array{Firmware::ardupilot, Firmware::px4});
+}
+
+std::uint8_t mavlink::frame_of(AltitudeFrame frame) {
+    switch (frame) {
+        case AltitudeFrame::relative:
+            return frame_global_relative_alt;
+        case AltitudeFrame::terrain:
+            return frame_global_terrain_alt;
+        case AltitudeFrame::amsl:
+            return frame_global;
+    }
+    return frame_global_relative_alt;
+}
+
+double Mission::altitude_in_frame(const MissionWaypoint& w) const {
+    switch (options.altitude_frame) {
+        case AltitudeFrame::relative:
+            return w.relative;
+        case AltitudeFrame::terrain:
+            return w.agl;
+        case AltitudeFrame::amsl:
+            return w.amsl;
+    }
+    return w.relative;
+}
+
+Mission build_mission(const PathModel& model, const std::vector<PathPoint>& path,
+                      const MissionOptions& options, double cost, bool feasible) {
+    if (path.size() < 2) throw Error("a mission needs a path of at least start and goal");
+    if (options.takeoff_altitude && !(*options.takeoff_altitude > 0.0))
+        throw Error(fmt::format("--takeoff {}: the take-off altitude must be > 0 metres above home",
+                                *options.takeoff_altitude));
+    if (!(options.cruise_speed > 0.0) || !(options.hover_speed > 0.0))
+        throw Error("cruise and hover speeds must be > 0 m/s");
+    const GeographicFrame frame(*model.terrain, model.mode);
+    const Terrain& terrain = *model.terrain;
+
+    Mission m;
+    m.name = model.scenario_name;
+    m.scenario_file = model.scenario_file.string();
+    m.mode = to_string(model.mode);
+    m.plane_unit = model.xy_unit();
+    m.crs_name = frame.crs_name();
+    m.cost = cost;
+    m.feasible = feasible;
+    m.options = options;
+
+    const auto ground_at = [&](double x, double y, const std::string& what) {
+        const auto g = model.ground(x, y);
+        if (!g)
+            throw Error(
+                fmt::format("{} ({}, {} {}) is off the terrain", what, x, y, model.xy_unit()));
+        return *g;
+    };
+    const PathPoint& start = path.front();
+    m.home = frame.to_geographic(start.x, start.y);
+    m.home_amsl = ground_at(start.x, start.y, "the start");
+
+    // Metric plane: reference mode's pixels are metres times the pixel size when the grid is.
+    const std::optional<double> metres_per_unit =
+        model.mode == CostMode::safe ? std::optional<double>(1.0)
+        : terrain.metric() &&
+                std::abs(terrain.spacing_x() - terrain.spacing_y()) <= 1e-9 * terrain.spacing_x()
+            ? std::optional<double>(terrain.spacing_x())
+            : std::nullopt;
+    // A path point on top of the one before (a zero-length segment, which optimizers often
+    // leave) would be a waypoint the vehicle is already at: it is left out of the mission, and
+    // the names keep the path's numbering.
+    const double same_place = metres_per_unit ? duplicate_tolerance / *metres_per_unit : 1e-3;
+    const auto repeats_previous = [&](std::size_t i) {
+        if (i == 0 || i + 1 == path.size()) return false;
+        const PathPoint& a = path[i - 1];
+        const PathPoint& b = path[i];
+        return std::hypot(a.x - b.x, a.y - b.y) < same_place &&
+               std::abs(a.agl - b.agl) < duplicate_tolerance;
+    };
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        if (repeats_previous(i)) continue;
+        const PathPoint& p = path[i];
+        MissionWaypoint w;
+        w.name = i == 0 ? "start" : i + 1 == path.size() ? "goal" : std::to_string(i);
+        w.position = frame.to_geographic(p.x, p.y);
+        w.x = p.x;
+        w.y = p.y;
+        w.ground = ground_at(p.x, p.y, "waypoint " + w.name);
+        w.agl = p.agl;
+        w.amsl = w.ground + p.agl;
+        w.relative = w.amsl - m.home_amsl;
+        m.waypoints.push_back(w);
+    }
+
+    // Counter-clockwise on the ground: the map frame's y points north, the pixels' south.
+    const double turn = model.mode == CostMode::reference ? -1.0 : 1.0;
+    for (const Threat& t : model.threats) {
+        MissionThreat threat;
+        threat.centre = frame.to_geographic(t.x, t.y);
+        threat.radius = t.radius;
+        if (metres_per_unit) threat.radius_metres = t.radius * *metres_per_unit;
+        threat.top_amsl = t.top;
+        for (std::size_t k = 0; k <= outline_points; ++k) {
+            const double a =
+                turn * 2.0 * std::numbers::pi * double(k % outline_points) / double(outline_points);
+            threat.outline.push_back(
+                frame.to_geographic(t.x + t.radius * std::cos(a), t.y + t.radius * std::sin(a)));
+        }
+        m.threats.push_back(std::move(threat));
+    }
+
+    // MAVLink items. Yaw (param 4): ArduPilot ignores it on waypoints and writes 0; PX4 reads
+    // 0 as "face north", NaN as "keep the heading mode".
+    const double yaw =
+        options.firmware == Firmware::px4 ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+    const std::uint8_t altitude_frame = mavlink::frame_of(options.altitude_frame);
+    if (options.takeoff_altitude) {
+        MissionItem takeoff;
+        takeoff.command = mavlink::nav_takeoff;
+        takeoff.frame = altitude_frame;
+        // param 1: minimum pitch, which planes need and copters ignore.
+        takeoff.params = {options.vehicle == VehicleType::plane ? 15.0 : 0.0, 0.0, 0.0, yaw};
+        takeoff.latitude = m.home.latitude;
+        takeoff.longitude = m.home.longitude;
+        // Above home in every frame: home is on the ground, so above terrain there too.
+        takeoff.altitude = options.altitude_frame == AltitudeFrame::amsl
+                               ? m.home_amsl + *options.takeoff_altitude
+                               : *options.takeoff_altitude;
+        m.items.push_back(takeoff);
+    }
+    for (const MissionWaypoint& w : m.waypoints) {
+        MissionItem item;
+        item.command = mavlink::nav_waypoint;
+        item.frame = altitude_frame;
+        item.params = {0.0, 0.0, 0.0, yaw};
+        item.latitude = w.position.latitude;
+        item.longitude = w.position.longitude;
+        item.altitude = m.altitude_in_frame(w);
+        m.items.push_back(item);
+    }
+    if (options.finish == MissionFinish::land) {
+        const MissionWaypoint& goal = m.waypoints.back();
+        MissionItem land;
+        land.command = mavlink::nav_land;
+        land.frame = altitude_frame;
+        land.params = {0.0, 0.0, 0.0, yaw};
+        land.latitude = goal.position.latitude;
+        land.longitude = goal.position.longitude;
+        // The ground at the goal in the frame (the autopilot descends until it touches down).
+        land.altitude = options.altitude_frame == AltitudeFrame::amsl ? goal.ground
+                        : options.altitude_frame == AltitudeFrame::relative
+                            ? goal.ground - m.home_amsl
+                            : 0.0;
+        m.items.push_back(land);
+    } else if (options.finish == MissionFinish::rtl) {
+        MissionItem rtl;
+        rtl.command = mavlink::nav_return_to_launch;
+        rtl.frame = altitude_frame;
+        m.items.push_back(rtl);
+    }
+    return m;
+}
+
+}  // namespace starling::path_planning
