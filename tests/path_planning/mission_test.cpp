@@ -297,8 +297,8 @@ TEST_CASE(".csv has a row per waypoint with positions, altitudes and plane coord
     const Fixture f = plan_on(folder, testing::projected_dem());
     const auto table = testing::read_csv(written(folder, mission_of(f), "m.csv"));
     CHECK(table.header == std::vector<std::string>{"waypoint", "latitude", "longitude", "agl_m",
-                                                   "amsl_m", "relative_m", "ground_m", "x_m",
-                                                   "y_m"});
+                                                   "amsl_m", "relative_m", "ground_m", "x_m", "y_m",
+                                                   "leg_clearance_m"});
     REQUIRE(table.rows.size() == f.model->nodes);
     CHECK(table.text(0, "waypoint") == "start");
     CHECK(table.text(table.rows.size() - 1, "waypoint") == "goal");
@@ -425,4 +425,32 @@ TEST_CASE("mission files: unknown formats and unwritable places are errors namin
     const std::vector<double> x = testing::straight_decision(p.model(), 120.0);
     CHECK_THROWS_WITH(build_mission(p.model(), p.path(x), {}, 0.0, true),
                       Catch::Contains("no place on Earth"));
+}
+
+TEST_CASE("each leg's least clearance over the terrain is found between the waypoints",
+          "[path_planning][mission]") {
+    testing::TemporaryFolder folder;
+    // Flat ground at 20 m with a ridge 80 m higher along raster column 60.
+    FixtureDem dem = testing::projected_dem();
+    const auto file = testing::write_geotiff(folder.path() / "ridge.tif", dem.spec,
+                                             [](int c, int) { return c == 60 ? 100.0 : 20.0; });
+    const auto scenario = folder.write(
+        "ridge.yaml", "terrain: {type: dem, file: '" + file.string() +
+                          "'}\nstart: [100, 500, 120]\ngoal: [1100, 400, 120]\nnodes: 3\n"
+                          "altitude: {min: 100, max: 200}\n");
+    const UavPathProblem p = make_uav_path_problem(scenario);
+    // One waypoint west of the ridge, 120 m up: the leg to the goal crosses the ridge's top.
+    const std::vector<double> x{400.0, 450.0, 120.0};
+    const Mission m = build_mission(p.model(), p.path(x), {}, 0.0, true);
+    REQUIRE(m.waypoints.size() == 3);
+    REQUIRE(m.waypoints[0].leg_clearance);
+    CHECK(*m.waypoints[0].leg_clearance == Approx(120.0));
+    REQUIRE(m.waypoints[1].leg_clearance);
+    // 120 m over the ridge's 80 m at best 40 m; sampling every half pixel finds within 20 m of it.
+    CHECK(*m.waypoints[1].leg_clearance < 60.0);
+    CHECK(*m.waypoints[1].leg_clearance >= 40.0 - 1e-9);
+    CHECK_FALSE(m.waypoints[2].leg_clearance);
+    CHECK(m.lowest_leg() == 1);
+    const auto table = testing::read_csv(written(folder, m, "ridge.csv"));
+    CHECK(table.number(1, "leg_clearance_m") == Approx(*m.waypoints[1].leg_clearance).margin(1e-3));
 }

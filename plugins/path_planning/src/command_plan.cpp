@@ -330,6 +330,25 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
                 fmt::print("wrote {} ({} items, altitudes {})\n", file.string(),
                            mission.items.size(), to_string(export_request.options.altitude_frame));
         }
+        const std::size_t low = mission.lowest_leg();
+        const MissionWaypoint& from = mission.waypoints[low];
+        if (from.leg_clearance) {
+            const double c = *from.leg_clearance;
+            const double required = path_problem->model().mode == CostMode::safe
+                                        ? path_problem->model().ground_clearance
+                                        : 0.0;
+            fmt::print(
+                "lowest point over the DEM: {:.1f} m above the ground, on the leg {} -> "
+                "{}{}\n",
+                c, from.name, mission.waypoints[low + 1].name,
+                c < required ? " (BELOW THE REQUIRED CLEARANCE: do not fly it)" : "");
+            if (c < 0.0)
+                fmt::print(stderr,
+                           "warning: the path passes {:.1f} m under the terrain between waypoints "
+                           "(reference mode does not check the ground between waypoints; plan "
+                           "in safe mode to fly it)\n",
+                           -c);
+        }
         if (!result.evaluation.feasible)
             fmt::print(stderr,
                        "warning: the exported path is INFEASIBLE (it breaks a constraint of the "

@@ -29,6 +29,24 @@ constexpr std::size_t outline_points = 72;
 // Path points closer than this (metres, horizontally and vertically) are one waypoint.
 constexpr double duplicate_tolerance = 0.01;
 
+// The least height above the terrain along the straight 3D segment a-b, sampled every half
+// pixel, with the mode's own terrain lookup.
+double leg_clearance(const PathModel& model, const MissionWaypoint& a, const MissionWaypoint& b) {
+    const Terrain& t = *model.terrain;
+    const double step =
+        model.mode == CostMode::reference ? 0.5 : 0.5 * std::min(t.spacing_x(), t.spacing_y());
+    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    const auto samples = std::size_t(std::ceil(length / step)) + 1;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k <= samples; ++k) {
+        const double u = double(k) / double(samples);
+        const auto ground = model.ground(a.x + u * (b.x - a.x), a.y + u * (b.y - a.y));
+        if (!ground) continue;  // the plane's own limits keep legs on the map
+        lowest = std::min(lowest, a.amsl + u * (b.amsl - a.amsl) - *ground);
+    }
+    return lowest;
+}
+
 }  // namespace
 
 std::string to_string(AltitudeFrame frame) {
@@ -86,6 +104,16 @@ std::uint8_t mavlink::frame_of(AltitudeFrame frame) {
             return frame_global;
     }
     return frame_global_relative_alt;
+}
+
+std::size_t Mission::lowest_leg() const {
+    std::size_t lowest = 0;
+    for (std::size_t i = 0; i < waypoints.size(); ++i)
+        if (waypoints[i].leg_clearance &&
+            (!waypoints[lowest].leg_clearance ||
+             *waypoints[i].leg_clearance < *waypoints[lowest].leg_clearance))
+            lowest = i;
+    return lowest;
 }
 
 double Mission::altitude_in_frame(const MissionWaypoint& w) const {
@@ -164,6 +192,9 @@ Mission build_mission(const PathModel& model, const std::vector<PathPoint>& path
         w.relative = w.amsl - m.home_amsl;
         m.waypoints.push_back(w);
     }
+
+    for (std::size_t i = 0; i + 1 < m.waypoints.size(); ++i)
+        m.waypoints[i].leg_clearance = leg_clearance(model, m.waypoints[i], m.waypoints[i + 1]);
 
     // Counter-clockwise on the ground: the map frame's y points north, the pixels' south.
     const double turn = model.mode == CostMode::reference ? -1.0 : 1.0;

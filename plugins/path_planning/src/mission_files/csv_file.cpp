@@ -1,5 +1,6 @@
 // One row per waypoint, start to goal: where it is on Earth, its altitudes and its place in the
-// plan's plane (map metres in safe mode, DEM pixels in reference mode, as the column names say).
+// plan's plane (map metres in safe mode, DEM pixels in reference mode, as the column names say),
+// and the least height above the terrain along the leg to the next waypoint (empty for the goal).
 
 #include "starling/path_planning/mission_files.hpp"
 
@@ -10,11 +11,14 @@ namespace starling::path_planning {
 std::string mission_csv_text(const Mission& mission) {
     const std::string& u = mission.plane_unit;
     std::string text = fmt::format(
-        "waypoint,latitude,longitude,agl_m,amsl_m,relative_m,ground_m,x_{},y_{}\n", u, u);
+        "waypoint,latitude,longitude,agl_m,amsl_m,relative_m,ground_m,x_{},y_{},"
+        "leg_clearance_m\n",
+        u, u);
     for (const MissionWaypoint& w : mission.waypoints)
-        text += fmt::format("{},{:.10f},{:.10f},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f}\n",
+        text += fmt::format("{},{:.10f},{:.10f},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{}\n",
                             w.name, w.position.latitude, w.position.longitude, w.agl, w.amsl,
-                            w.relative, w.ground, w.x, w.y);
+                            w.relative, w.ground, w.x, w.y,
+                            w.leg_clearance ? fmt::format("{:.4f}", *w.leg_clearance) : "");
     return text;
 }
 

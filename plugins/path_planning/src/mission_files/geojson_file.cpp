@@ -64,7 +64,8 @@ std::string geojson_text(const Mission& mission) {
                      {"ground", w.ground},
                      {"x", w.x},
                      {"y", w.y},
-                     {"plane_unit", mission.plane_unit}}));
+                     {"plane_unit", mission.plane_unit},
+                     {"leg_clearance", optional_number(w.leg_clearance)}}));
     }
 
     for (std::size_t i = 0; i < mission.threats.size(); ++i) {

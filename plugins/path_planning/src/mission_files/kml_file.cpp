@@ -51,8 +51,12 @@ kmldom::FolderPtr folder(const std::string& name) {
 std::string altitudes(const MissionWaypoint& w) {
     return fmt::format(
         "{:.1f} m above ground, {:.1f} m AMSL, {:.1f} m above home (ground "
-        "{:.1f} m AMSL)",
-        w.agl, w.amsl, w.relative, w.ground);
+        "{:.1f} m AMSL){}",
+        w.agl, w.amsl, w.relative, w.ground,
+        w.leg_clearance ? fmt::format("; the leg to the next waypoint passes at "
+                                      "least {:.1f} m above the DEM",
+                                      *w.leg_clearance)
+                        : std::string());
 }
 
 }  // namespace

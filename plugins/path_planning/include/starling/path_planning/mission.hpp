@@ -57,6 +57,9 @@ struct MissionWaypoint {
     double agl = 0.0;
     double amsl = 0.0;
     double relative = 0.0;  // above home
+    // The least height above the terrain along the straight leg to the next waypoint, sampled
+    // at half the DEM's pixel size (none for the goal): the check to make before flying.
+    std::optional<double> leg_clearance;
 };
 
 struct MissionThreat {
@@ -111,6 +114,8 @@ struct Mission {
     std::vector<MissionItem> items;  // take-off?, one per waypoint, land / RTL?
 
     double altitude_in_frame(const MissionWaypoint& w) const;
+    // The waypoint whose leg passes lowest over the terrain (index into waypoints).
+    std::size_t lowest_leg() const;
 };
 
 // Places `path` (start ... goal, as UavPathProblem::path returns it) on Earth. Throws
