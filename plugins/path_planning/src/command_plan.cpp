@@ -209,8 +209,11 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
                      "Exit status: 0 when the path found is feasible, 3 when it is not.\n"
                      "Scenario format: docs/scenarios.md; cost model: docs/cost-model.md.\n\n"
                   << options
-                  << "\nexample:\n  starling plan configs/scenarios/christmas-ref.yaml "
-                     "--set update=asynchronous --out plan-out\n";
+                  << "\nexamples:\n  starling plan configs/scenarios/christmas-ref.yaml "
+                     "--set update=asynchronous --out plan-out\n"
+                     "  starling plan configs/scenarios/christmas-geo.yaml --takeoff 30 --finish "
+                     "land \\\n      --export mission.waypoints --export mission.plan --export "
+                     "mission.kml\n";
         return vm.count("help") ? 0 : 2;
     }
     const std::string scenario = vm["scenario"].as<std::string>();
