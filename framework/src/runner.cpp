@@ -141,14 +141,30 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
     const std::vector<RunSpec> specs = expand_runs(experiment);
     outcome.runs_total = specs.size();
 
-    // Everything that can fail on a bad configuration happens before any run starts.
+    // Everything that can fail on a bad configuration happens before any run starts. A
+    // component's own error (a GA's elites >= population, a shift of the wrong size) is tied to
+    // the entry of the experiment file it came from; a ConfigError already names its place (a
+    // scenario file, say) and is kept as it is.
+    const auto at_entry = [&](const std::string& key, auto&& build) {
+        try {
+            return build();
+        } catch (const ConfigError&) {
+            throw;
+        } catch (const Error& e) {
+            throw ConfigError({experiment.file.string(), key}, e.what());
+        }
+    };
     const ProblemContext context = problem_context(experiment);
     std::vector<AnyProblem> prototypes;
-    for (const auto& p : experiment.problems)
-        prototypes.push_back(make_problem(registry, p, context));
+    for (std::size_t p = 0; p < experiment.problems.size(); ++p)
+        prototypes.push_back(at_entry(fmt::format("problems[{}]", p), [&] {
+            return make_problem(registry, experiment.problems[p], context);
+        }));
     std::vector<AnyOptimizer> optimizers;
-    for (const auto& a : experiment.algorithms)
-        optimizers.push_back(make_optimizer(registry, a));
+    for (std::size_t a = 0; a < experiment.algorithms.size(); ++a)
+        optimizers.push_back(at_entry(fmt::format("algorithms[{}]", a), [&] {
+            return make_optimizer(registry, experiment.algorithms[a]);
+        }));
     if (experiment.statistics.metric == "error")
         for (std::size_t p = 0; p < prototypes.size(); ++p)
             if (!prototypes[p].known_optimum())
@@ -158,8 +174,13 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
                                 "'{}' ({}) has none; use metric: fitness",
                                 experiment.problems[p].label, experiment.problems[p].name));
     for (std::size_t p = 0; p < prototypes.size(); ++p)
-        for (const auto& a : experiment.algorithms)
-            (void)make_encoding(registry, a.encoding, a.encoding_parameters, prototypes[p]);
+        for (std::size_t a = 0; a < experiment.algorithms.size(); ++a) {
+            const AlgorithmSetup& setup = experiment.algorithms[a];
+            at_entry(fmt::format("algorithms[{}].encoding", a), [&] {
+                return make_encoding(registry, setup.encoding, setup.encoding_parameters,
+                                     prototypes[p]);
+            });
+        }
 
     const std::optional<std::filesystem::path>& dir = options.output_directory;
     ExistingResults existing;

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
 
 using namespace starling;
 using nlohmann::json;
@@ -307,5 +308,20 @@ TEST_CASE("metric: error on a problem without a known optimum fails before any r
     CHECK_THROWS_WITH(run_into(e, tmp / "out", 1), Catch::Contains("statistics.metric") &&
                                                        Catch::Contains("'quadratic'") &&
                                                        Catch::Contains("known optimum"));
+    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}
+
+TEST_CASE("a component's own error names the experiment file and entry, before any run",
+          "[experiments][runner]") {
+    const Registry registry = testing::test_registry();
+    TemporaryDirectory tmp;
+    const auto file = tmp / "bad-ga.yaml";
+    std::ofstream(file) << "runs: 1\ntermination: {iterations: 2}\nproblems: [quadratic]\n"
+                           "algorithms:\n  - {name: pso, population: 4}\n"
+                           "  - {name: ga, population: 10, elites: 20}\n";
+    const Experiment e = load_experiment(file, registry);
+    CHECK_THROWS_WITH(run_into(e, tmp / "out", 1), Catch::Contains("bad-ga.yaml") &&
+                                                       Catch::Contains("'algorithms[1]'") &&
+                                                       Catch::Contains("elites (20)"));
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
