@@ -38,6 +38,13 @@ target_link_libraries(starling_path_planning
   PRIVATE GDAL::GDAL kmldom kmlengine kmlbase Boost::program_options starling_warnings)
 # libkml's headers include each other as <kml/...> and are not warning-clean.
 target_include_directories(starling_path_planning SYSTEM PRIVATE ${LIBKML_INCLUDE_DIRS}/..)
+if(STARLING_SANITIZE)
+  # UBSan's vptr check needs the typeinfo of libkml's DOM classes, which Debian's libkml does
+  # not export: the one file that uses them is built without that check (the rest of UBSan and
+  # ASan still apply).
+  set_source_files_properties(src/mission_files/kml_file.cpp
+                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 
 starling_builtin_plugin(TARGET starling_path_planning
                         REGISTER starling::path_planning::register_components)

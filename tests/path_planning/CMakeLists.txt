@@ -7,3 +7,7 @@ starling_add_test(NAME path_planning_tests
   LIBRARIES starling::path_planning starling::algorithms GDAL::GDAL kmldom kmlbase yaml-cpp)
 # The command tests run the `starling` executable, which loads this plugin.
 add_dependencies(path_planning_tests starling starling_path_planning_plugin)
+if(STARLING_SANITIZE)
+  # As for plugins/path_planning's kml_file.cpp: libkml exports no typeinfo for UBSan's vptr check.
+  set_source_files_properties(mission_test.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
