@@ -99,6 +99,37 @@ GeographicPoint geographic_point(const YAML::Node& node, const Where& where) {
     return read_latitude_longitude(node, where, 85.0);
 }
 
+struct Placement {
+    double x = 0.0;
+    double y = 0.0;
+    std::optional<GeographicPoint> geographic;
+};
+
+// Where a mapping (a start, goal or threat) is: its x and y, or its latitude and longitude;
+// `others` are the mapping's other keys.
+Placement read_placement(const YAML::Node& node, const Where& where, std::set<std::string> others) {
+    const bool geographic = node["latitude"] || node["longitude"];
+    std::set<std::string> allowed = std::move(others);
+    if (geographic)
+        allowed.insert({"latitude", "longitude"});
+    else
+        allowed.insert({"x", "y"});
+    check_keys(node, allowed, where);
+    Placement p;
+    if (geographic) {
+        p.geographic = read_latitude_longitude(node, where);
+        return p;
+    }
+    for (const char* key : {"x", "y"})
+        if (!node[key])
+            throw ConfigError(where, fmt::format("missing '{}' (or give latitude and longitude "
+                                                 "instead of x and y)",
+                                                 key));
+    p.x = real(node["x"], where.child("x"));
+    p.y = real(node["y"], where.child("y"));
+    return p;
+}
+
 // start / goal: [x, y, height], {x, y, height} or {latitude, longitude, height}.
 EndpointSpec parse_endpoint(const YAML::Node& node, const Where& where) {
     EndpointSpec e;
@@ -113,20 +144,10 @@ EndpointSpec parse_endpoint(const YAML::Node& node, const Where& where) {
         throw ConfigError(where,
                           "expected [x, y, height], {x, y, height} or {latitude, longitude, "
                           "height} (height above the ground, metres)");
-    const bool geographic = node["latitude"] || node["longitude"];
-    if (geographic) {
-        check_keys(node, {"latitude", "longitude", "height"}, where);
-        e.geographic = read_latitude_longitude(node, where);
-    } else {
-        check_keys(node, {"x", "y", "height"}, where);
-        for (const char* key : {"x", "y"})
-            if (!node[key])
-                throw ConfigError(where, fmt::format("missing '{}' (or give latitude and "
-                                                     "longitude instead of x and y)",
-                                                     key));
-        e.x = real(node["x"], where.child("x"));
-        e.y = real(node["y"], where.child("y"));
-    }
+    const Placement p = read_placement(node, where, {"height"});
+    e.x = p.x;
+    e.y = p.y;
+    e.geographic = p.geographic;
     if (!node["height"]) throw ConfigError(where, "missing 'height' (metres above the ground)");
     e.height = real(node["height"], where.child("height"));
     return e;
@@ -182,19 +203,10 @@ TerrainSpec parse_terrain(const YAML::Node& node, const Where& where, const fs::
 ThreatSpec parse_threat(const YAML::Node& node, const Where& where) {
     require_map(node, where);
     ThreatSpec t;
-    if (node["latitude"] || node["longitude"]) {
-        check_keys(node, {"latitude", "longitude", "radius", "height"}, where);
-        t.geographic = read_latitude_longitude(node, where);
-    } else {
-        check_keys(node, {"x", "y", "radius", "height"}, where);
-        for (const char* key : {"x", "y"})
-            if (!node[key])
-                throw ConfigError(where, fmt::format("a threat needs '{}' (or latitude and "
-                                                     "longitude instead of x and y)",
-                                                     key));
-        t.x = real(node["x"], where.child("x"));
-        t.y = real(node["y"], where.child("y"));
-    }
+    const Placement p = read_placement(node, where, {"radius", "height"});
+    t.x = p.x;
+    t.y = p.y;
+    t.geographic = p.geographic;
     if (!node["radius"]) throw ConfigError(where, "a threat needs 'radius'");
     t.radius = real(node["radius"], where.child("radius"), {0.0, true});
     if (node["height"] && !node["height"].IsNull())
