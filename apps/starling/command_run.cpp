@@ -17,7 +17,7 @@ namespace starling::cli {
 
 int command_run(const std::vector<std::string>& args, const Registry& registry) {
     po::options_description options(
-        "starling run EXPERIMENT.yaml [--out DIR] [--threads N] [--resume]");
+        "starling run EXPERIMENT.yaml [--out DIR] [--threads N] [--resume] [--check]");
     options.add_options()("help,h", "show this help")(
         "out,o", po::value<std::string>(),
         "the results directory (default: results/<name>-<date>-<time>)")(
@@ -25,8 +25,10 @@ int command_run(const std::vector<std::string>& args, const Registry& registry) 
         "worker threads; 0: one per hardware thread")(
         "resume",
         "continue the results directory given by --out: keep its finished runs, do "
-        "the rest")("quiet,q", "no progress output")("experiment", po::value<std::string>(),
-                                                     "the experiment file (YAML)");
+        "the rest")("check",
+                    "read the file and build every problem, algorithm and encoding, then stop: "
+                    "nothing runs, nothing is written")("quiet,q", "no progress output")(
+        "experiment", po::value<std::string>(), "the experiment file (YAML)");
     po::positional_options_description positional;
     positional.add("experiment", 1);
     po::variables_map vm;
@@ -42,6 +44,15 @@ int command_run(const std::vector<std::string>& args, const Registry& registry) 
         return vm.count("help") ? 0 : 2;
     }
     const Experiment experiment = load_experiment(vm["experiment"].as<std::string>(), registry);
+    if (vm.count("check")) {
+        check_experiment(experiment, registry);
+        fmt::print(
+            "starling run --check: experiment '{}' is valid: {} runs ({} problems x {} "
+            "algorithms x {})\n",
+            experiment.name, expand_runs(experiment).size(), experiment.problems.size(),
+            experiment.algorithms.size(), experiment.runs);
+        return 0;
+    }
     if (vm.count("resume") && !vm.count("out"))
         throw Error("--resume needs --out DIR: the results directory to continue");
 

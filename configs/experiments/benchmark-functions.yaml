@@ -39,11 +39,16 @@ problems:
   - {name: levy, label: levy-30, dimension: 30, shift: random, shift_seed: 8, termination: *d30}
   - {name: zakharov, label: zakharov-30, dimension: 30, shift: random, shift_seed: 9, termination: *d30}
   - {name: styblinski-tang, label: styblinski-tang-30, dimension: 30, shift: random, shift_seed: 10, termination: *d30}
+# The PSO family runs with Clerc and Kennedy's constriction coefficients (w = 0.7298 constant,
+# c1 = c2 = 1.49618), the standard setting for budgets of thousands of iterations. The paper's
+# w = 1 damped by 0.98 per iteration is tuned to its 200 iterations: w is below 0.02 after 200
+# and about 1e-9 after 1000, so over a 2000-6000 iteration budget the swarm would stop moving
+# after its first few hundred iterations.
 algorithms:
-  - {name: spso, label: spso-chain, population: 50, encoding: spherical-chain}
-  - {name: spso, label: spso-hyper, population: 50, encoding: hyperspherical}
-  - {name: pso, population: 50}
-  - {name: theta-pso, population: 50}
+  - {name: spso, label: spso-chain, population: 50, encoding: spherical-chain, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  - {name: spso, label: spso-hyper, population: 50, encoding: hyperspherical, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  - {name: pso, population: 50, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  - {name: theta-pso, population: 50, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
   - {name: qpso, population: 50}
   - {name: de, population: 100}
   - {name: cmaes, restarts: ipop}

@@ -134,15 +134,17 @@ std::filesystem::path default_output_directory(const Experiment& experiment) {
     return dir;
 }
 
-RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry& registry,
-                                    const RunnerOptions& options) {
-    const auto session_start = std::chrono::steady_clock::now();
-    RunnerOutcome outcome;
-    const std::vector<RunSpec> specs = expand_runs(experiment);
-    outcome.runs_total = specs.size();
+namespace {
 
-    // Everything that can fail on a bad configuration happens before any run starts. A
-    // component's own error (a GA's elites >= population, a shift of the wrong size) is tied to
+struct Components {
+    std::vector<AnyProblem> problems;
+    std::vector<AnyOptimizer> optimizers;
+};
+
+// Every problem and algorithm of the experiment, built, with each encoding built on each
+// problem once.
+Components build_components(const Experiment& experiment, const Registry& registry) {
+    // A component's own error (a GA's elites >= population, a shift of the wrong size) is tied to
     // the entry of the experiment file it came from; a ConfigError already names its place (a
     // scenario file, say) and is kept as it is.
     const auto at_entry = [&](const std::string& key, auto&& build) {
@@ -155,12 +157,13 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
         }
     };
     const ProblemContext context = problem_context(experiment);
-    std::vector<AnyProblem> prototypes;
+    Components built;
+    std::vector<AnyProblem>& prototypes = built.problems;
     for (std::size_t p = 0; p < experiment.problems.size(); ++p)
         prototypes.push_back(at_entry(fmt::format("problems[{}]", p), [&] {
             return make_problem(registry, experiment.problems[p], context);
         }));
-    std::vector<AnyOptimizer> optimizers;
+    std::vector<AnyOptimizer>& optimizers = built.optimizers;
     for (std::size_t a = 0; a < experiment.algorithms.size(); ++a)
         optimizers.push_back(at_entry(fmt::format("algorithms[{}]", a), [&] {
             return make_optimizer(registry, experiment.algorithms[a]);
@@ -181,6 +184,26 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
                                      prototypes[p]);
             });
         }
+    return built;
+}
+
+}  // namespace
+
+void check_experiment(const Experiment& experiment, const Registry& registry) {
+    (void)build_components(experiment, registry);
+}
+
+RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry& registry,
+                                    const RunnerOptions& options) {
+    const auto session_start = std::chrono::steady_clock::now();
+    RunnerOutcome outcome;
+    const std::vector<RunSpec> specs = expand_runs(experiment);
+    outcome.runs_total = specs.size();
+
+    // Everything that can fail on a bad configuration happens before any run starts.
+    const Components components = build_components(experiment, registry);
+    const std::vector<AnyProblem>& prototypes = components.problems;
+    const std::vector<AnyOptimizer>& optimizers = components.optimizers;
 
     const std::optional<std::filesystem::path>& dir = options.output_directory;
     ExistingResults existing;

@@ -325,3 +325,22 @@ TEST_CASE("a component's own error names the experiment file and entry, before a
                                                        Catch::Contains("elites (20)"));
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
+
+TEST_CASE("check_experiment finds what the runner would, and writes nothing",
+          "[experiments][runner]") {
+    const Registry registry = testing::test_registry();
+    TemporaryDirectory tmp;
+    const auto good = tmp / "good.yaml";
+    std::ofstream(good) << "runs: 2\ntermination: {iterations: 2}\nproblems: [quadratic]\n"
+                           "algorithms: [{name: pso, population: 4}]\n";
+    CHECK_NOTHROW(check_experiment(load_experiment(good, registry), registry));
+    const auto bad = tmp / "bad-lshade.yaml";
+    std::ofstream(bad)
+        << "runs: 2\ntermination: {iterations: 2}\nproblems: [quadratic]\n"
+           "algorithms: [{name: lshade, initial_population: 5, min_population: 8}]\n";
+    CHECK_THROWS_WITH(check_experiment(load_experiment(bad, registry), registry),
+                      Catch::Contains("bad-lshade.yaml") && Catch::Contains("'algorithms[0]'") &&
+                          Catch::Contains("min_population"));
+    CHECK(std::distance(std::filesystem::directory_iterator(tmp.path()),
+                        std::filesystem::directory_iterator()) == 2);
+}

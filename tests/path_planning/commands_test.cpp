@@ -3,6 +3,8 @@
 #include "path_planning_support.hpp"
 #include "shared_data.hpp"
 
+#include "starling/path_planning/uav_path_problem.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
@@ -198,4 +200,31 @@ TEST_CASE(
         folder);
     CHECK(nowhere.status == 1);
     CHECK_THAT(nowhere.err, Catch::Contains("synthetic-1.yaml") && Catch::Contains("origin"));
+}
+
+TEST_CASE("every shipped scenario builds and every shipped experiment passes starling run --check",
+          "[path_planning][commands]") {
+    const bool have_dem = !testing::require_shared_file("data/ChrismasTerrain.tif").empty();
+    testing::TemporaryFolder folder;
+    std::size_t scenarios = 0, experiments = 0;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(testing::source_path("configs/scenarios"))) {
+        if (entry.path().extension() != ".yaml") continue;
+        if (!have_dem && slurp(entry.path()).find("ChrismasTerrain") != std::string::npos) continue;
+        INFO(entry.path().string());
+        CHECK_NOTHROW(path_planning::make_uav_path_problem(entry.path()));
+        ++scenarios;
+    }
+    for (const auto& entry :
+         std::filesystem::directory_iterator(testing::source_path("configs/experiments"))) {
+        if (entry.path().extension() != ".yaml") continue;
+        if (!have_dem && slurp(entry.path()).find("christmas") != std::string::npos) continue;
+        const Outcome o = run_starling("run '" + entry.path().string() + "' --check", folder);
+        INFO(entry.path().string() << "\n" << o.out << o.err);
+        CHECK(o.status == 0);
+        CHECK_THAT(o.out, Catch::Contains("is valid"));
+        ++experiments;
+    }
+    CHECK(scenarios >= (have_dem ? 18u : 8u));
+    CHECK(experiments >= (have_dem ? 5u : 2u));
 }

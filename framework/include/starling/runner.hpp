@@ -51,6 +51,11 @@ struct RunnerOutcome {
     double wall_seconds = 0.0;
 };
 
+// Builds every problem, algorithm and encoding of the experiment, and checks what needs them
+// together (metric: error needs known optima), without running anything or touching the disk.
+// Throws the error the runner would: a ConfigError naming the experiment file and its entry.
+void check_experiment(const Experiment& experiment, const Registry& registry);
+
 // Runs every run of the experiment that is not finished yet. Errors (a bad directory, a
 // different experiment on --resume, a run that throws) are starling::Error; runs finished
 // before an error stay on disk.
