@@ -53,10 +53,4 @@ algorithms:
   - {name: de, population: 100}
   - {name: cmaes, restarts: ipop}
   - {name: lshade}
-# CEC 2014 through the pagmo bridge (plugins/pagmo: cec2014-f1 .. cec2014-f30, pagmo's
-# official shift and rotation data, f* = 100 x the function's number; D in 2, 10, 20, 30, 50,
-# 100). To run them too, add entries like these to `problems:` above (the metric is the error
-# against each function's known optimum, as for the classic functions):
-#  - {name: cec2014-f1, label: cec2014-f1-10, dimension: 10, termination: *d10}
-#  - {name: cec2014-f2, label: cec2014-f2-10, dimension: 10, termination: *d10}
-#  - {name: cec2014-f1, label: cec2014-f1-30, dimension: 30, termination: *d30}
+# The CEC 2014 suite through the pagmo bridge, in the same protocol: benchmark-cec2014.yaml.

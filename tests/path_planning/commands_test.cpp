@@ -218,7 +218,13 @@ TEST_CASE("every shipped scenario builds and every shipped experiment passes sta
     for (const auto& entry :
          std::filesystem::directory_iterator(testing::source_path("configs/experiments"))) {
         if (entry.path().extension() != ".yaml") continue;
-        if (!have_dem && slurp(entry.path()).find("christmas") != std::string::npos) continue;
+        const std::string text = slurp(entry.path());
+        if (!have_dem && text.find("christmas") != std::string::npos) continue;
+        // The CEC suites come from the pagmo plugin, which a build may leave out.
+        if (text.find("name: cec20") != std::string::npos &&
+            !std::filesystem::exists(std::filesystem::path(STARLING_BINARY_DIR) /
+                                     "lib/starling/plugins/libstarling_pagmo.so"))
+            continue;
         const Outcome o = run_starling("run '" + entry.path().string() + "' --check", folder);
         INFO(entry.path().string() << "\n" << o.out << o.err);
         CHECK(o.status == 0);
@@ -226,5 +232,5 @@ TEST_CASE("every shipped scenario builds and every shipped experiment passes sta
         ++experiments;
     }
     CHECK(scenarios >= (have_dem ? 18u : 8u));
-    CHECK(experiments >= (have_dem ? 5u : 2u));
+    CHECK(experiments >= (have_dem ? 5u : 1u));
 }
