@@ -182,7 +182,12 @@ TEST_CASE(
     const nlohmann::json plan = nlohmann::json::parse(slurp(out / "m.plan"));
     CHECK(plan["mission"]["items"].front()["command"] == 22);
     CHECK(plan["mission"]["items"].back()["command"] == 21);
-    CHECK(plan["geoFence"]["circles"].size() == 3);
+    // The threats without a top are exclusion circles; the one with an 80 m top is not.
+    const nlohmann::json& circles = plan["geoFence"]["circles"];
+    REQUIRE(circles.size() == 2);
+    CHECK(circles[0]["inclusion"] == false);
+    CHECK(circles[0]["circle"]["radius"].get<double>() == Approx(300.0));
+    CHECK(circles[1]["circle"]["center"][0].get<double>() == Approx(-10.49535).margin(1e-9));
 
     // Mistakes are caught before any planning.
     const Outcome bad = run_starling(

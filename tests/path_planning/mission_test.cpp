@@ -196,11 +196,8 @@ TEST_CASE(".plan is QGroundControl's JSON plan with the documented keys and type
     CHECK(items[1].at("command") == 16);
     CHECK(items[1].at("params")[3].is_null());  // PX4: NaN yaw keeps the heading mode
     CHECK(items.back().at("command") == 20);
-    // The threats are exclusion circles of the geofence.
-    const json& circles = plan.at("geoFence").at("circles");
-    REQUIRE(circles.size() == 1);
-    CHECK(circles[0].at("inclusion") == false);
-    CHECK(circles[0].at("circle").at("radius").get<double>() == Approx(40.0));
+    // The fixture's one threat has a top, which the path may overfly: no fence circle for it.
+    CHECK(plan.at("geoFence").at("circles").empty());
 }
 
 TEST_CASE(".geojson is a FeatureCollection of the path, home, waypoints and threats",

@@ -1,10 +1,12 @@
 // Google Earth (KML 2.2, written with libkml): the path as a 3D line at absolute altitudes with
-// a curtain down to the ground, each waypoint as a placemark, each threat as its outline (raised
-// to its top and extruded when it has one), and home on the ground.
+// a curtain down to the ground, each waypoint as a placemark, each threat as an extruded outline
+// (up to its top, or to 100 m above the path when it has none), and home on the ground.
 
 #include "starling/path_planning/mission_files.hpp"
 
 #include "starling/error.hpp"
+
+#include <algorithm>
 
 #include <fmt/format.h>
 #include <kml/dom.h>
@@ -115,30 +117,33 @@ std::string kml_text(const Mission& mission) {
     }
     document->add_feature(waypoint_folder);
 
+    // A threat without a top reaches up without limit; it is drawn as a wall up to 100 m above
+    // the path's highest point, so that in 3D the path is seen to pass beside it.
+    double highest = mission.home_amsl;
+    for (const MissionWaypoint& w : mission.waypoints)
+        highest = std::max(highest, w.amsl);
+    const double unlimited_top = highest + 100.0;
     kmldom::FolderPtr threat_folder = folder("Threats");
     for (std::size_t i = 0; i < mission.threats.size(); ++i) {
         const MissionThreat& t = mission.threats[i];
         kmldom::CoordinatesPtr c = factory().CreateCoordinates();
         for (const GeographicPoint& p : t.outline)
-            c->add_latlngalt(p.latitude, p.longitude, t.top_amsl.value_or(0.0));
+            c->add_latlngalt(p.latitude, p.longitude, t.top_amsl.value_or(unlimited_top));
         kmldom::LinearRingPtr ring = factory().CreateLinearRing();
         ring->set_coordinates(c);
         kmldom::OuterBoundaryIsPtr boundary = factory().CreateOuterBoundaryIs();
         boundary->set_linearring(ring);
         kmldom::PolygonPtr polygon = factory().CreatePolygon();
         polygon->set_outerboundaryis(boundary);
-        if (t.top_amsl) {
-            polygon->set_altitudemode(kmldom::ALTITUDEMODE_ABSOLUTE);
-            polygon->set_extrude(true);
-        } else {
-            polygon->set_altitudemode(kmldom::ALTITUDEMODE_CLAMPTOGROUND);
-            polygon->set_tessellate(true);
-        }
+        polygon->set_altitudemode(kmldom::ALTITUDEMODE_ABSOLUTE);
+        polygon->set_extrude(true);
         const std::string radius = t.radius_metres
                                        ? fmt::format("{:.1f} m", *t.radius_metres)
                                        : fmt::format("{:.6g} {}", t.radius, mission.plane_unit);
         const std::string top = t.top_amsl ? fmt::format("top {:.1f} m AMSL", *t.top_amsl)
-                                           : std::string("no top: reaches up without limit");
+                                           : std::string(
+                                                 "no top: reaches up without limit "
+                                                 "(drawn to 100 m above the path)");
         threat_folder->add_feature(placemark(fmt::format("threat {}", i + 1),
                                              fmt::format("radius {}, {}", radius, top), "threat",
                                              polygon));

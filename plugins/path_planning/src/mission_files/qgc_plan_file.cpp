@@ -1,8 +1,9 @@
 // QGroundControl's plan (JSON, fileType "Plan", version 1; mission version 2). Each mission item
 // is a SimpleItem holding the MAVLink item (command, frame, seven params with latitude,
 // longitude and altitude last; NaN written as null, as QGroundControl does) and QGC's own
-// altitude fields. The threats go in the geofence as exclusion circles, so that they show on
-// QGroundControl's map and, if the fence is uploaded and enabled, the autopilot keeps out.
+// altitude fields. The threats without a top go in the geofence as exclusion circles, so that
+// they show on QGroundControl's map and, if the fence is uploaded and enabled, the autopilot
+// keeps out; a threat with a top is left out, since the path may fly over it.
 
 #include "starling/path_planning/mission_files.hpp"
 
@@ -58,7 +59,8 @@ std::string qgc_plan_text(const Mission& mission) {
     }
     json circles = json::array();
     for (const MissionThreat& t : mission.threats)
-        if (t.radius_metres)
+        // A threat with a top may be overflown, which a (two-dimensional) fence would forbid.
+        if (t.radius_metres && !t.top_amsl)
             circles.push_back({{"circle",
                                 {{"center", {t.centre.latitude, t.centre.longitude}},
                                  {"radius", *t.radius_metres}}},
