@@ -28,10 +28,6 @@ namespace {
 
 using nlohmann::json;
 
-json number_or_null(double x) {
-    return std::isfinite(x) ? json(x) : json(nullptr);
-}
-
 json numbers(const Vector& v) {
     json a = json::array();
     for (Eigen::Index i = 0; i < v.size(); ++i)
@@ -214,6 +210,10 @@ std::string safe_file_stem(const std::string& label) {
 json comparable_experiment(json experiment) {
     if (experiment.is_object()) experiment.erase("file");
     return experiment;
+}
+
+json number_or_null(double x) {
+    return std::isfinite(x) ? json(x) : json(nullptr);
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {

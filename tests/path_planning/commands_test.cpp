@@ -168,7 +168,7 @@ TEST_CASE(
         INFO(extension);
         CHECK(std::filesystem::file_size(out / (std::string("m.") + extension)) > 100);
     }
-    CHECK_FALSE(std::filesystem::exists(out / "m.kml.partial"));
+    CHECK_FALSE(std::filesystem::exists(out / "m.kml.tmp"));
     // The scenario's start and goal (configs/scenarios/christmas-geo.yaml), to 1e-7 degrees.
     const testing::CsvTable csv = testing::read_csv(out / "m.csv");
     REQUIRE(csv.rows.size() >= 2);

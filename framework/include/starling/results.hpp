@@ -45,6 +45,9 @@ std::string safe_file_stem(const std::string& label);
 // same experiment may be read from another path).
 nlohmann::json comparable_experiment(nlohmann::json experiment);
 
+// JSON has no infinity or NaN: a finite number as it is, anything else as null.
+nlohmann::json number_or_null(double x);
+
 // Writes text to path through a temporary file and a rename, so a reader (or a kill) never sees
 // a half-written file.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);

@@ -7,6 +7,7 @@
 #include "starling/path_planning/geographic_frame.hpp"
 #include "starling/path_planning/mission_files.hpp"
 #include "starling/path_planning/uav_path_problem.hpp"
+#include "starling/results.hpp"
 #include "starling/solve.hpp"
 
 #include <fmt/format.h>
@@ -24,9 +25,7 @@ namespace starling::path_planning {
 
 namespace {
 
-nlohmann::json number_or_null(double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
+using results::number_or_null;
 
 struct Settings {
     std::map<std::string, ParameterValue> algorithm;
@@ -90,23 +89,18 @@ Settings read_settings(const std::vector<std::string>& sets, const AlgorithmEntr
 void write_outputs(const std::filesystem::path& folder, const AnyProblem& problem,
                    const nlohmann::json& plan) {
     std::filesystem::create_directories(folder);
-    {
-        std::ofstream csv(folder / "path.csv");
-        csv << "index,x,y,agl,amsl\n";
-        std::size_t i = 0;
-        for (const auto& p : plan["solution"]["path"]) {
-            const double amsl = p["amsl"].is_null() ? std::nan("") : p["amsl"].get<double>();
-            csv << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g}\n", i++, p["x"].get<double>(),
-                               p["y"].get<double>(), p["agl"].get<double>(), amsl);
-        }
-        if (!csv) throw Error(fmt::format("cannot write {}", (folder / "path.csv").string()));
+    std::string csv = "index,x,y,agl,amsl\n";
+    std::size_t i = 0;
+    for (const auto& p : plan["solution"]["path"]) {
+        const double amsl = p["amsl"].is_null() ? std::nan("") : p["amsl"].get<double>();
+        csv += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g}\n", i++, p["x"].get<double>(),
+                           p["y"].get<double>(), p["agl"].get<double>(), amsl);
     }
-    std::ofstream json(folder / "plan.json");
-    json << plan.dump(2) << "\n";
-    std::ofstream meta(folder / "problem.json");
-    meta << nlohmann::json{{"name", problem.name()}, {"metadata", problem.metadata()}}.dump()
-         << "\n";
-    if (!json || !meta) throw Error(fmt::format("cannot write into {}", folder.string()));
+    results::write_file_atomically(folder / "path.csv", csv);
+    results::write_file_atomically(folder / "plan.json", plan.dump(2) + "\n");
+    results::write_file_atomically(
+        folder / "problem.json",
+        nlohmann::json{{"name", problem.name()}, {"metadata", problem.metadata()}}.dump() + "\n");
 }
 
 // The mission options of the command line, checked before any planning is done.
@@ -119,11 +113,7 @@ ExportRequest read_export_request(const po::variables_map& vm) {
     ExportRequest r;
     if (vm.count("export"))
         for (const std::string& f : vm["export"].as<std::vector<std::string>>()) {
-            if (!mission_format_of(f))
-                throw Error(fmt::format(
-                    "--export '{}': unknown format '{}'; the extension picks "
-                    "it, one of {}",
-                    f, std::filesystem::path(f).extension().string(), mission_format_list()));
+            require_mission_format(f);
             r.files.emplace_back(f);
         }
     MissionOptions& o = r.options;
@@ -132,18 +122,10 @@ ExportRequest read_export_request(const po::variables_map& vm) {
     o.finish = parse_mission_finish(vm["finish"].as<std::string>(), "--finish");
     o.vehicle = parse_vehicle_type(vm["vehicle"].as<std::string>(), "--vehicle");
     o.firmware = parse_firmware(vm["firmware"].as<std::string>(), "--firmware");
-    if (vm.count("takeoff")) {
-        o.takeoff_altitude = vm["takeoff"].as<double>();
-        if (!(*o.takeoff_altitude > 0.0) || !std::isfinite(*o.takeoff_altitude))
-            throw Error(
-                fmt::format("--takeoff {}: expected metres above home, > 0", *o.takeoff_altitude));
-    }
+    if (vm.count("takeoff")) o.takeoff_altitude = vm["takeoff"].as<double>();
     o.cruise_speed = vm["cruise-speed"].as<double>();
     o.hover_speed = vm["hover-speed"].as<double>();
-    if (!(o.cruise_speed > 0.0) || !std::isfinite(o.cruise_speed))
-        throw Error(fmt::format("--cruise-speed {}: expected m/s, > 0", o.cruise_speed));
-    if (!(o.hover_speed > 0.0) || !std::isfinite(o.hover_speed))
-        throw Error(fmt::format("--hover-speed {}: expected m/s, > 0", o.hover_speed));
+    check_mission_options(o);
     return r;
 }
 

@@ -128,14 +128,21 @@ double Mission::altitude_in_frame(const MissionWaypoint& w) const {
     return w.relative;
 }
 
+void check_mission_options(const MissionOptions& options) {
+    const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+    if (options.takeoff_altitude && !positive(*options.takeoff_altitude))
+        throw Error(fmt::format("--takeoff {}: the take-off altitude must be > 0 metres above home",
+                                *options.takeoff_altitude));
+    if (!positive(options.cruise_speed))
+        throw Error(fmt::format("--cruise-speed {}: expected m/s, > 0", options.cruise_speed));
+    if (!positive(options.hover_speed))
+        throw Error(fmt::format("--hover-speed {}: expected m/s, > 0", options.hover_speed));
+}
+
 Mission build_mission(const PathModel& model, const std::vector<PathPoint>& path,
                       const MissionOptions& options, double cost, bool feasible) {
     if (path.size() < 2) throw Error("a mission needs a path of at least start and goal");
-    if (options.takeoff_altitude && !(*options.takeoff_altitude > 0.0))
-        throw Error(fmt::format("--takeoff {}: the take-off altitude must be > 0 metres above home",
-                                *options.takeoff_altitude));
-    if (!(options.cruise_speed > 0.0) || !(options.hover_speed > 0.0))
-        throw Error("cruise and hover speeds must be > 0 m/s");
+    check_mission_options(options);
     const GeographicFrame frame(*model.terrain, model.mode);
     const Terrain& terrain = *model.terrain;
 
@@ -144,7 +151,6 @@ Mission build_mission(const PathModel& model, const std::vector<PathPoint>& path
     m.scenario_file = model.scenario_file.string();
     m.mode = to_string(model.mode);
     m.plane_unit = model.xy_unit();
-    m.crs_name = frame.crs_name();
     m.cost = cost;
     m.feasible = feasible;
     m.options = options;

@@ -1,6 +1,7 @@
 #include "starling/path_planning/uav_path_problem.hpp"
 
 #include "starling/error.hpp"
+#include "starling/results.hpp"
 
 #include <cmath>
 #include <limits>
@@ -9,9 +10,7 @@ namespace starling::path_planning {
 
 namespace {
 
-nlohmann::json number_or_null(double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
+using results::number_or_null;
 
 // Indices 0, stride, 2 stride, ... so that at most `limit` are taken.
 std::vector<std::size_t> sample_indices(std::size_t count, std::size_t limit) {

@@ -3,12 +3,12 @@
 #include "starling/path_planning/mission_files.hpp"
 
 #include "starling/error.hpp"
+#include "starling/results.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 
 namespace starling::path_planning {
 
@@ -35,11 +35,13 @@ std::optional<MissionFormat> mission_format_of(const std::filesystem::path& file
     return std::nullopt;
 }
 
-std::string mission_format_list() {
+MissionFormat require_mission_format(const std::filesystem::path& file) {
+    if (const auto format = mission_format_of(file)) return *format;
     std::string list;
     for (const FormatName& f : formats)
         list += (list.empty() ? "" : ", ") + std::string(f.extension);
-    return list;
+    throw Error(fmt::format("--export '{}': unknown format '{}'; the extension picks it, one of {}",
+                            file.string(), file.extension().string(), list));
 }
 
 std::string mission_text(const Mission& mission, MissionFormat format) {
@@ -59,28 +61,10 @@ std::string mission_text(const Mission& mission, MissionFormat format) {
 }
 
 void write_mission(const Mission& mission, const std::filesystem::path& file) {
-    const auto format = mission_format_of(file);
-    if (!format)
-        throw Error(
-            fmt::format("--export '{}': unknown format '{}'; the extension picks it, one "
-                        "of {}",
-                        file.string(), file.extension().string(), mission_format_list()));
-    const std::string text = mission_text(mission, *format);
+    const std::string text = mission_text(mission, require_mission_format(file));
     std::error_code ec;
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
-    const std::filesystem::path partial = file.string() + ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) throw Error(fmt::format("cannot write '{}'", partial.string()));
-    }
-    std::filesystem::rename(partial, file, ec);
-    if (ec) {
-        const std::string reason = ec.message();
-        std::filesystem::remove(partial, ec);
-        throw Error(fmt::format("cannot write '{}': {}", file.string(), reason));
-    }
+    results::write_file_atomically(file, text);
 }
 
 }  // namespace starling::path_planning

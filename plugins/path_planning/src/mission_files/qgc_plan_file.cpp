@@ -7,9 +7,9 @@
 
 #include "starling/path_planning/mission_files.hpp"
 
-#include <nlohmann/json.hpp>
+#include "starling/results.hpp"
 
-#include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace starling::path_planning {
 
@@ -17,9 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-json number_or_null(double v) {
-    return std::isfinite(v) ? json(v) : json(nullptr);
-}
+using results::number_or_null;
 
 // QGroundControl's AltMode: 1 relative, 2 absolute (AMSL), 4 terrain frame.
 int qgc_altitude_mode(AltitudeFrame frame) {

@@ -32,9 +32,7 @@ class GeographicFrame {
     // WGS84 -> plane. Throws starling::Error when PROJ cannot transform it.
     std::array<double, 2> to_plane(const GeographicPoint& point) const;
 
-    // The plane's CRS (WKT) and the affine map plane -> CRS coordinates, for messages and files.
-    const std::string& crs_wkt() const { return crs_wkt_; }
-    // One line naming the CRS, e.g. "GDA94 / MGA zone 48".
+    // One line naming the plane's CRS, e.g. "GDA94 / MGA zone 48", for messages.
     std::string crs_name() const;
 
   private:

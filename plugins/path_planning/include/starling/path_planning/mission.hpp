@@ -48,6 +48,10 @@ struct MissionOptions {
     double hover_speed = 5.0;    // m/s
 };
 
+// Throws starling::Error naming the option when a value is out of range (a take-off altitude or
+// a speed not > 0). build_mission calls it; a command calls it to fail before planning.
+void check_mission_options(const MissionOptions& options);
+
 struct MissionWaypoint {
     std::string name;  // "start", "1", ..., "goal"
     GeographicPoint position;
@@ -102,7 +106,6 @@ struct Mission {
     std::string scenario_file;
     std::string mode;
     std::string plane_unit;  // "m" or "px"
-    std::string crs_name;    // the CRS the plan's plane is tied to
     double cost = 0.0;
     bool feasible = false;
     MissionOptions options;

@@ -19,8 +19,9 @@ enum class MissionFormat { waypoints, qgc_plan, kml, geojson, csv };
 
 // The format an extension names (case-insensitive); nullopt for any other.
 std::optional<MissionFormat> mission_format_of(const std::filesystem::path& file);
-// "the extensions .waypoints, .plan, .kml, .geojson, .csv", for messages and help.
-std::string mission_format_list();
+// The format of `file`; throws starling::Error naming the file and the accepted extensions when
+// its extension is none of them.
+MissionFormat require_mission_format(const std::filesystem::path& file);
 
 std::string waypoints_text(const Mission& mission);
 std::string qgc_plan_text(const Mission& mission);
