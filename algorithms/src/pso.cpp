@@ -1,5 +1,7 @@
 #include "starling/algorithms/pso.hpp"
 
+#include "detail/population.hpp"
+
 #include <algorithm>
 #include <limits>
 
@@ -38,9 +40,7 @@ void Pso::optimize(Run& run) const {
     const Vector vmax = settings_.velocity_fraction * (box.upper - box.lower);
 
     Matrix X(D, M), V = Matrix::Zero(D, M);
-    for (Eigen::Index i = 0; i < M; ++i)
-        for (Eigen::Index d = 0; d < D; ++d)
-            X(d, i) = rng.uniform(box.lower[d], box.upper[d]);
+    detail::fill_uniform(X, box, rng);
     std::vector<double> f(std::size_t(M), std::numeric_limits<double>::infinity());
     run.evaluate(X, f);
 

@@ -12,23 +12,14 @@ namespace starling::algorithms {
 
 namespace {
 
-// One optimizer, several names: each name pairs it with a default encoding.
-void add_pso(Registry& registry, const std::string& name, const std::string& summary,
-             const std::string& encoding, const std::string& reference) {
-    registry.add(AlgorithmEntry{
-        {name, summary, Pso::parameters()},
-        encoding,
-        reference,
-        [](const ParameterSet& p, const Registry&) { return AnyOptimizer(Pso(p)); }});
-}
-
-// An optimizer built from its parameters alone, under its own name, with cartesian by default.
+// An optimizer built from its parameters alone, under a name that pairs it with a default
+// encoding (one optimizer may have several names: pso, spso and theta-pso are one Pso).
 template <class O>
 void add_plain(Registry& registry, const std::string& name, const std::string& summary,
-               const std::string& reference) {
+               const std::string& encoding, const std::string& reference) {
     registry.add(
         AlgorithmEntry{{name, summary, O::parameters()},
-                       "cartesian",
+                       encoding,
                        reference,
                        [](const ParameterSet& p, const Registry&) { return AnyOptimizer(O(p)); }});
 }
@@ -36,14 +27,17 @@ void add_plain(Registry& registry, const std::string& name, const std::string& s
 }  // namespace
 
 void register_components(Registry& registry) {
-    add_pso(registry, "pso", "particle swarm optimisation (inertia damping, velocity mirroring)",
-            "cartesian", "Kennedy & Eberhart 1995; Phung & Ha 2021, section 3.1");
-    add_pso(registry, "spso", "spherical vector-based PSO: pso with the spherical-chain encoding",
-            "spherical-chain", "Phung & Ha 2021, section 4");
-    add_pso(registry, "theta-pso", "phase angle-encoded PSO: pso with the phase-angle encoding",
-            "phase-angle", "Wei et al. 2008; Phung & Ha 2021, section 3.2");
+    add_plain<Pso>(registry, "pso",
+                   "particle swarm optimisation (inertia damping, velocity mirroring)", "cartesian",
+                   "Kennedy & Eberhart 1995; Phung & Ha 2021, section 3.1");
+    add_plain<Pso>(registry, "spso",
+                   "spherical vector-based PSO: pso with the spherical-chain encoding",
+                   "spherical-chain", "Phung & Ha 2021, section 4");
+    add_plain<Pso>(registry, "theta-pso",
+                   "phase angle-encoded PSO: pso with the phase-angle encoding", "phase-angle",
+                   "Wei et al. 2008; Phung & Ha 2021, section 3.2");
     add_plain<Qpso>(registry, "qpso",
-                    "quantum-behaved PSO (mean-best attractor, beta falling linearly)",
+                    "quantum-behaved PSO (mean-best attractor, beta falling linearly)", "cartesian",
                     "Sun, Feng & Xu 2004; Sun et al. 2012; Phung & Ha 2021, section 3.3");
     registry.add(AlgorithmEntry{
         {"ga",
@@ -54,17 +48,17 @@ void register_components(Registry& registry) {
         "Deb & Agrawal 1995 (SBX); Deb 2001 (polynomial mutation); Roberge et al. 2013 (path "
         "operators); Phung & Ha 2021, section 5.3",
         [](const ParameterSet& p, const Registry& r) { return AnyOptimizer(Ga(p, r)); }});
-    add_plain<De>(registry, "de", "differential evolution DE/rand/1/bin",
+    add_plain<De>(registry, "de", "differential evolution DE/rand/1/bin", "cartesian",
                   "Storn & Price 1997; Phung & Ha 2021, section 5.3");
     add_plain<Abc>(
-        registry, "abc", "artificial bee colony (employed, onlooker, scout phases)",
+        registry, "abc", "artificial bee colony (employed, onlooker, scout phases)", "cartesian",
         "Karaboga & Basturk 2007, 2008; Karaboga & Akay 2009; Phung & Ha 2021, section 5.3");
-    add_plain<Cmaes>(registry, "cmaes",
-                     "(mu/mu_w, lambda)-CMA-ES, bounds by reflection, optional IPOP restarts",
-                     "Hansen 2016 (tutorial, default parameters); Auger & Hansen 2005 (IPOP)");
+    add_plain<Cmaes>(
+        registry, "cmaes", "(mu/mu_w, lambda)-CMA-ES, bounds by reflection, optional IPOP restarts",
+        "cartesian", "Hansen 2016 (tutorial, default parameters); Auger & Hansen 2005 (IPOP)");
     add_plain<Lshade>(registry, "lshade",
                       "L-SHADE: success-history DE with linear population size reduction",
-                      "Tanabe & Fukunaga 2014");
+                      "cartesian", "Tanabe & Fukunaga 2014");
 }
 
 }  // namespace starling::algorithms

@@ -55,17 +55,6 @@ std::string csv_number(const json& value) {
     return value.dump();
 }
 
-// RFC 4180: quote a field that holds a comma, a quote or a line break.
-std::string csv_field(const std::string& text) {
-    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-    std::string quoted = "\"";
-    for (char c : text) {
-        if (c == '"') quoted += '"';
-        quoted += c;
-    }
-    return quoted + "\"";
-}
-
 std::string hostname() {
     char name[256] = {};
     if (gethostname(name, sizeof name - 1) != 0) return "unknown";
@@ -214,6 +203,17 @@ json comparable_experiment(json experiment) {
 
 json number_or_null(double x) {
     return std::isfinite(x) ? json(x) : json(nullptr);
+}
+
+// RFC 4180: quote a field that holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (char c : text) {
+        if (c == '"') quoted += '"';
+        quoted += c;
+    }
+    return quoted + "\"";
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {

@@ -327,28 +327,4 @@ std::vector<RunRecord> run_experiment(const Experiment& experiment, const Regist
     return run_experiment_matrix(experiment, registry, options).records;
 }
 
-void print_summary(std::ostream& out, const Experiment& experiment,
-                   const std::vector<RunRecord>& records) {
-    fmt::print(out, "\n{:<24} {:<16} {:>5} {:>14} {:>12} {:>14} {:>14} {:>14} {:>8}\n", "problem",
-               "algorithm", "runs", "mean", "std", "median", "min", "max", "feasible");
-    for (std::size_t p = 0; p < experiment.problems.size(); ++p) {
-        for (std::size_t a = 0; a < experiment.algorithms.size(); ++a) {
-            std::vector<double> v;
-            std::size_t feasible = 0;
-            for (const auto& r : records)
-                if (r.spec.problem == p && r.spec.algorithm == a) {
-                    v.push_back(r.result.best_fitness);
-                    feasible += r.result.evaluation.feasible ? 1 : 0;
-                }
-            if (v.empty()) continue;
-            const stats::Summary s = stats::summarize(v);
-            fmt::print(out,
-                       "{:<24} {:<16} {:>5} {:>14.6g} {:>12.4g} {:>14.6g} {:>14.6g} {:>14.6g} "
-                       "{:>7.0f}%\n",
-                       experiment.problems[p].label, experiment.algorithms[a].label, s.n, s.mean,
-                       s.std, s.median, s.min, s.max, 100.0 * double(feasible) / double(s.n));
-        }
-    }
-}
-
 }  // namespace starling

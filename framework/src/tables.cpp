@@ -1,6 +1,7 @@
 #include "starling/tables.hpp"
 
 #include "starling/error.hpp"
+#include "starling/results.hpp"
 
 #include <fmt/format.h>
 
@@ -55,16 +56,6 @@ std::string escape(const std::string& text, TableFormat format) {
     return format == TableFormat::latex ? escape_latex(text) : escape_markdown(text);
 }
 
-std::string csv_field(const std::string& text) {
-    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-    std::string quoted = "\"";
-    for (char c : text) {
-        if (c == '"') quoted += '"';
-        quoted += c;
-    }
-    return quoted + "\"";
-}
-
 std::string bold(const std::string& text, TableFormat format) {
     return format == TableFormat::latex ? "\\textbf{" + text + "}" : "**" + text + "**";
 }
@@ -96,7 +87,7 @@ std::string row(const std::vector<std::string>& cells, TableFormat format) {
     if (format == TableFormat::csv) {
         for (std::size_t i = 0; i < cells.size(); ++i) {
             if (i) out += ',';
-            out += csv_field(cells[i]);
+            out += results::csv_field(cells[i]);
         }
         out += '\n';
         return out;

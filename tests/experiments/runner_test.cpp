@@ -10,7 +10,6 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
 
 using namespace starling;
 using nlohmann::json;
@@ -316,9 +315,10 @@ TEST_CASE("a component's own error names the experiment file and entry, before a
     const Registry registry = testing::test_registry();
     TemporaryDirectory tmp;
     const auto file = tmp / "bad-ga.yaml";
-    std::ofstream(file) << "runs: 1\ntermination: {iterations: 2}\nproblems: [quadratic]\n"
-                           "algorithms:\n  - {name: pso, population: 4}\n"
-                           "  - {name: ga, population: 10, elites: 20}\n";
+    testing::write_text(file,
+                        "runs: 1\ntermination: {iterations: 2}\nproblems: [quadratic]\n"
+                        "algorithms:\n  - {name: pso, population: 4}\n"
+                        "  - {name: ga, population: 10, elites: 20}\n");
     const Experiment e = load_experiment(file, registry);
     CHECK_THROWS_WITH(run_into(e, tmp / "out", 1), Catch::Contains("bad-ga.yaml") &&
                                                        Catch::Contains("'algorithms[1]'") &&
@@ -331,13 +331,14 @@ TEST_CASE("check_experiment finds what the runner would, and writes nothing",
     const Registry registry = testing::test_registry();
     TemporaryDirectory tmp;
     const auto good = tmp / "good.yaml";
-    std::ofstream(good) << "runs: 2\ntermination: {iterations: 2}\nproblems: [quadratic]\n"
-                           "algorithms: [{name: pso, population: 4}]\n";
+    testing::write_text(good,
+                        "runs: 2\ntermination: {iterations: 2}\nproblems: [quadratic]\n"
+                        "algorithms: [{name: pso, population: 4}]\n");
     CHECK_NOTHROW(check_experiment(load_experiment(good, registry), registry));
     const auto bad = tmp / "bad-lshade.yaml";
-    std::ofstream(bad)
-        << "runs: 2\ntermination: {iterations: 2}\nproblems: [quadratic]\n"
-           "algorithms: [{name: lshade, initial_population: 5, min_population: 8}]\n";
+    testing::write_text(bad,
+                        "runs: 2\ntermination: {iterations: 2}\nproblems: [quadratic]\n"
+                        "algorithms: [{name: lshade, initial_population: 5, min_population: 8}]\n");
     CHECK_THROWS_WITH(check_experiment(load_experiment(bad, registry), registry),
                       Catch::Contains("bad-lshade.yaml") && Catch::Contains("'algorithms[0]'") &&
                           Catch::Contains("min_population"));

@@ -48,6 +48,9 @@ nlohmann::json comparable_experiment(nlohmann::json experiment);
 // JSON has no infinity or NaN: a finite number as it is, anything else as null.
 nlohmann::json number_or_null(double x);
 
+// RFC 4180: a field quoted when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text);
+
 // Writes text to path through a temporary file and a rename, so a reader (or a kill) never sees
 // a half-written file.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);

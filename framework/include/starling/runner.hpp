@@ -72,9 +72,4 @@ std::size_t runner_threads(std::size_t requested, std::size_t runs);
 // A results directory name for an experiment started now: results/<name>-<YYYYmmdd-HHMMSS>.
 std::filesystem::path default_output_directory(const Experiment& experiment);
 
-// Per problem x algorithm: n, mean, std, median, min, max of the best fitness and the share of
-// feasible runs; printed as a table.
-void print_summary(std::ostream& out, const Experiment& experiment,
-                   const std::vector<RunRecord>& records);
-
 }  // namespace starling
