@@ -13,6 +13,9 @@ add_library(starling_framework SHARED
   src/parameters.cpp
   src/registry.cpp
   src/encoding.cpp
+  src/constraints.cpp
+  src/problem.cpp
+  src/run_settings.cpp
   src/run.cpp
   src/solve.cpp
   src/plugin_loader.cpp

@@ -15,6 +15,36 @@ double food_quality(double cost) {
     return 1.0 + std::abs(cost);  // a cost of -inf gives +inf; handled by the roulette
 }
 
+// The onlookers' roulette weights. Without infeasible sources under Deb's rules, Karaboga's
+// food quality of each source's value (its cost, or its penalised cost under death and
+// penalty). With some, the constrained ABC of Karaboga & Akay (2011): a feasible source weighs
+// 0.5 + 0.5 q / sum(q), an infeasible one 0.5 (1 - v / sum(v)), so feasible sources are always
+// preferred and the least violating of the others next.
+void roulette_weights(const std::vector<Fitness>& f, std::vector<double>& weight) {
+    double quality_sum = 0.0, violation_sum = 0.0;
+    bool any_infeasible = false;
+    for (const Fitness& x : f) {
+        if (x.tier == 0) {
+            quality_sum += food_quality(x.value);
+        } else {
+            any_infeasible = true;
+            violation_sum += x.value;
+        }
+    }
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        if (!any_infeasible) {
+            weight[i] = food_quality(f[i].value);
+        } else if (f[i].tier == 0) {
+            weight[i] = 0.5 + (quality_sum > 0.0 ? 0.5 * food_quality(f[i].value) / quality_sum : 0.0);
+        } else {
+            const double share = violation_sum > 0.0 && std::isfinite(violation_sum)
+                                     ? f[i].value / violation_sum
+                                     : 1.0;
+            weight[i] = 0.5 * (1.0 - std::min(share, 1.0));
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<ParameterSpec> Abc::parameters() {
@@ -42,18 +72,18 @@ void Abc::optimize(Run& run) const {
     const std::size_t limit = settings_.limit ? settings_.limit : N * std::size_t(D);
 
     Matrix X(D, Eigen::Index(N));
-    detail::fill_uniform(X, box, rng);
-    std::vector<double> f(N, std::numeric_limits<double>::infinity());
+    run.initialize(X);
+    std::vector<Fitness> f(N, Run::worst());
     run.evaluate(X, f);
     run.end_initialization();
 
     Matrix candidates(D, Eigen::Index(N));
-    std::vector<double> candidate_f(N);
+    std::vector<Fitness> candidate_f(N);
     std::vector<std::size_t> source_of(N);  // which food source each candidate tries
     std::vector<std::size_t> trials(N, 0);
-    std::vector<double> cumulative(N);
+    std::vector<double> weight(N), cumulative(N);
     Matrix scout(D, 1);
-    double scout_f = 0.0;
+    Fitness scout_f;
 
     // Candidate c: source s with one coordinate moved towards or away from a random partner.
     auto propose = [&](std::size_t c, std::size_t s) {
@@ -68,7 +98,8 @@ void Abc::optimize(Run& run) const {
     };
     // Greedy selection of the first `evaluated` candidates, in bee order. A candidate no worse
     // than its source replaces it, but only a strict improvement resets the trial counter: on a
-    // plateau (every source infeasible, all +inf) the sources still drift instead of freezing.
+    // plateau (every source +inf under the death penalty) the sources still drift instead of
+    // freezing.
     auto select = [&](std::size_t evaluated) {
         for (std::size_t c = 0; c < evaluated; ++c) {
             const std::size_t s = source_of[c];
@@ -87,10 +118,11 @@ void Abc::optimize(Run& run) const {
             propose(i, i);
         select(run.evaluate(candidates, candidate_f));
 
-        // Onlookers: roulette over the food qualities (uniform when all are 0).
+        // Onlookers: roulette over the sources' weights (uniform when all are 0).
+        roulette_weights(f, weight);
         double total = 0.0;
         for (std::size_t i = 0; i < N; ++i) {
-            total += food_quality(f[i]);
+            total += weight[i];
             cumulative[i] = total;
         }
         const bool uniform = !(total > 0.0) || std::isinf(total);
@@ -112,8 +144,8 @@ void Abc::optimize(Run& run) const {
         const std::size_t tired =
             std::size_t(std::max_element(trials.begin(), trials.end()) - trials.begin());
         if (trials[tired] >= limit && run.remaining_evaluations() > 0) {
-            detail::fill_uniform(scout, box, rng);
-            run.evaluate(scout, std::span<double>(&scout_f, 1));
+            run.initialize(scout);
+            run.evaluate(scout, std::span<Fitness>(&scout_f, 1));
             X.col(Eigen::Index(tired)) = scout.col(0);
             f[tired] = scout_f;
             trials[tired] = 0;

@@ -69,8 +69,14 @@ Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_siz
 
     // State, in unit-cube coordinates.
     Vector mean(n);
-    for (Eigen::Index d = 0; d < n; ++d)
-        mean[d] = settings.random_start ? rng.uniform() : 0.5;
+    if (settings.random_start && run.initializes_from_problem()) {
+        Matrix start(n, 1);
+        run.initialize(start);
+        mean = ((start.col(0) - box.lower).array() / width.array()).matrix();
+    } else {
+        for (Eigen::Index d = 0; d < n; ++d)
+            mean[d] = settings.random_start ? rng.uniform() : 0.5;
+    }
     double sigma = settings.sigma0;
     Vector ps = Vector::Zero(n), pc = Vector::Zero(n);
     Matrix C = Matrix::Identity(n, n), B = Matrix::Identity(n, n),
@@ -79,7 +85,7 @@ Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_siz
     Eigen::SelfAdjointEigenSolver<Matrix> solver(n);
 
     Matrix Z(n, lambda), Y(n, lambda), G(n, lambda);
-    std::vector<double> f(lambda_size);
+    std::vector<Fitness> f(lambda_size);
     std::vector<std::size_t> order;
     Vector old_mean(n), y_w(n), step(n), step_weights(mu);
     bool seen_finite = false;
@@ -102,7 +108,7 @@ Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_siz
             return Outcome::run_stopped;
         }
         detail::rank_by_fitness(f, order);
-        if (std::isinf(f[order[0]])) {
+        if (!f[order[0]].informative()) {
             // Nothing finite: the ranking is arbitrary and carries no information, so the
             // mean, the paths and C stay as they are. Before this distribution has seen a
             // finite value the step grows (flat-fitness rule) until the folded samples cover
@@ -121,7 +127,7 @@ Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_siz
         // samples with finite values only (an infinite one carries no ranking information),
         // their weights renormalised.
         Eigen::Index selected = 0;
-        while (selected < mu && std::isfinite(f[order[std::size_t(selected)]]))
+        while (selected < mu && f[order[std::size_t(selected)]].informative())
             ++selected;
         step_weights.head(selected) = weights.head(selected) / weights.head(selected).sum();
         const double step_mueff = 1.0 / step_weights.head(selected).squaredNorm();
@@ -145,7 +151,7 @@ Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_siz
             C.noalias() += (cmu * step_weights[i]) * y * y.transpose();
         }
         sigma *= std::exp(std::min(1.0, (cs / ds) * (ps_norm / chi_n - 1.0)));
-        const double best = f[order[0]];
+        const Fitness& best = f[order[0]];
         if (best == f[order[std::size_t(flat_rank)]]) sigma *= std::exp(0.2 + cs / ds);
         sigma = std::min(sigma, max_sigma);
 
@@ -169,11 +175,15 @@ Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_siz
         const Vector spread = C.diagonal().cwiseSqrt();
         if (sigma * std::max(pc.cwiseAbs().maxCoeff(), spread.maxCoeff()) < settings.tolerance_x)
             converged = true;  // TolX
-        best_history.push_back(best);
+        // TolFun looks at costs, so only at generations that are feasible throughout (tier 0 of
+        // the constraint rule); an infeasible best enters the history as +inf.
+        const double infinity = std::numeric_limits<double>::infinity();
+        const Fitness& worst = f[order.back()];
+        best_history.push_back(best.tier == 0 ? best.value : infinity);
         if (best_history.size() > history_length) best_history.pop_front();
-        if (best_history.size() == history_length && std::isfinite(f[order.back()])) {
+        if (best_history.size() == history_length && worst.tier == 0 && worst.informative()) {
             const auto [lo, hi] = std::minmax_element(best_history.begin(), best_history.end());
-            const double range = std::max(*hi, f[order.back()]) - std::min(*lo, best);
+            const double range = std::max(*hi, worst.value) - std::min(*lo, best.value);
             if (std::isfinite(*hi) && range < settings.tolerance_fun) converged = true;  // TolFun
         }
         const Eigen::Index axis = Eigen::Index(generation % std::uint64_t(n));

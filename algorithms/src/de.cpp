@@ -31,13 +31,13 @@ void De::optimize(Run& run) const {
     const double CR = settings_.crossover_rate;
 
     Matrix X(D, NN);
-    detail::fill_uniform(X, box, rng);
-    std::vector<double> f(N, std::numeric_limits<double>::infinity());
+    run.initialize(X);
+    std::vector<Fitness> f(N, Run::worst());
     run.evaluate(X, f);
     run.end_initialization();
 
     Matrix trials(D, NN);
-    std::vector<double> trial_f(N);
+    std::vector<Fitness> trial_f(N);
     while (!run.should_stop()) {
         for (std::size_t i = 0; i < N; ++i) {
             // Three distinct indices, all different from i.

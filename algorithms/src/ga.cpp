@@ -157,13 +157,13 @@ void Ga::optimize(Run& run) const {
     const VariationContext context{box, anchor, encoding};
 
     Matrix X(D, Eigen::Index(N));
-    detail::fill_uniform(X, box, rng);
-    std::vector<double> f(N, std::numeric_limits<double>::infinity());
+    run.initialize(X);
+    std::vector<Fitness> f(N, Run::worst());
     run.evaluate(X, f);
     run.end_initialization();
 
     Matrix next(D, Eigen::Index(N));
-    std::vector<double> next_f(N);
+    std::vector<Fitness> next_f(N);
     std::vector<std::size_t> order;
     Vector child1(D), child2(D);
 
@@ -219,7 +219,7 @@ void Ga::optimize(Run& run) const {
             if (k + 1 < N) next.col(Eigen::Index(k + 1)) = child2;
         }
         const auto children = Eigen::Index(N - E);
-        run.evaluate(next.rightCols(children), std::span<double>(next_f).subspan(E));
+        run.evaluate(next.rightCols(children), std::span<Fitness>(next_f).subspan(E));
         std::swap(X, next);
         std::swap(f, next_f);
         run.end_iteration();

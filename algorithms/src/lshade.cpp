@@ -30,6 +30,14 @@ double lehmer_mean(const std::vector<double>& values, const std::vector<double>&
     return den > 0.0 ? num / den : 0.0;
 }
 
+// How much a successful trial improved on its parent, the weight of its CR and F: the drop in
+// value within one tier of the constraint rule, infinite across tiers (an infeasible parent
+// replaced by a feasible trial) as across an infinite parent.
+double improvement_of(const Fitness& parent, const Fitness& trial) {
+    if (parent.tier != trial.tier) return std::numeric_limits<double>::infinity();
+    return parent.value - trial.value;
+}
+
 }  // namespace
 
 std::vector<ParameterSpec> Lshade::parameters() {
@@ -73,15 +81,15 @@ void Lshade::optimize(Run& run) const {
     };
 
     Matrix X(D, Eigen::Index(initial_size));
-    detail::fill_uniform(X, box, rng);
-    std::vector<double> f(initial_size, std::numeric_limits<double>::infinity());
+    run.initialize(X);
+    std::vector<Fitness> f(initial_size, Run::worst());
     run.evaluate(X, f);
     run.end_initialization();
     const detail::RunLength length(run, 10000 * std::uint64_t(D));
 
     std::size_t N = initial_size;
     Matrix trials(D, Eigen::Index(initial_size));
-    std::vector<double> trial_f(initial_size);
+    std::vector<Fitness> trial_f(initial_size);
     Matrix archive(D, Eigen::Index(std::max<std::size_t>(archive_capacity(initial_size), 1)));
     std::size_t archived = 0;
     std::vector<double> memory_cr(H, 0.5), memory_f(H, 0.5);
@@ -101,7 +109,7 @@ void Lshade::optimize(Run& run) const {
             double(initial_size) + (double(min_size) - double(initial_size)) * fraction));
         const std::size_t next_size = std::clamp(target_size, min_size, N);
         if (next_size < N) {
-            detail::rank_by_fitness(std::span<const double>(f).first(N), order, rng);
+            detail::rank_by_fitness(std::span<const Fitness>(f).first(N), order, rng);
             for (std::size_t j = 0; j < next_size; ++j) {
                 trials.col(Eigen::Index(j)) = X.col(Eigen::Index(order[j]));
                 trial_f[j] = f[order[j]];
@@ -115,7 +123,7 @@ void Lshade::optimize(Run& run) const {
                 --archived;
             }
         }
-        detail::rank_by_fitness(std::span<const double>(f).first(N), order, rng);
+        detail::rank_by_fitness(std::span<const Fitness>(f).first(N), order, rng);
         const std::size_t p_count = std::min(
             N, std::max<std::size_t>(2, std::size_t(std::llround(settings_.p_best * double(N)))));
 
@@ -154,7 +162,7 @@ void Lshade::optimize(Run& run) const {
             }
         }
         const std::size_t evaluated =
-            run.evaluate(trials.leftCols(Eigen::Index(N)), std::span<double>(trial_f).first(N));
+            run.evaluate(trials.leftCols(Eigen::Index(N)), std::span<Fitness>(trial_f).first(N));
 
         success_cr.clear();
         success_f.clear();
@@ -169,10 +177,10 @@ void Lshade::optimize(Run& run) const {
                 }
                 success_cr.push_back(cr[i]);
                 success_f.push_back(F[i]);
-                improvement.push_back(f[i] - trial_f[i]);
+                improvement.push_back(improvement_of(f[i], trial_f[i]));
             }
             // No worse replaces, but +inf never replaces +inf (see lshade.hpp).
-            if (trial_f[i] < f[i] || (trial_f[i] == f[i] && std::isfinite(f[i]))) {
+            if (trial_f[i] < f[i] || (trial_f[i] == f[i] && f[i].informative())) {
                 f[i] = trial_f[i];
                 X.col(Eigen::Index(i)) = trials.col(Eigen::Index(i));
             }

@@ -17,7 +17,7 @@ std::vector<ParameterSpec> Pso::parameters() {
         real_parameter("c2", 1.5, 0.0, 10.0, "social coefficient (pull to the global best)"),
         real_parameter("velocity_fraction", 0.5, 0.0, 1.0,
                        "velocity limit as a fraction of each genotype range"),
-        choice_parameter("update", "synchronous", {"synchronous", "asynchronous"},
+        choice_parameter("update", "asynchronous", {"synchronous", "asynchronous"},
                          "when the global best moves: after the whole swarm (the paper's "
                          "algorithm 1) or after each particle (the public code)"),
     };
@@ -40,15 +40,15 @@ void Pso::optimize(Run& run) const {
     const Vector vmax = settings_.velocity_fraction * (box.upper - box.lower);
 
     Matrix X(D, M), V = Matrix::Zero(D, M);
-    detail::fill_uniform(X, box, rng);
-    std::vector<double> f(std::size_t(M), std::numeric_limits<double>::infinity());
+    run.initialize(X);
+    std::vector<Fitness> f(std::size_t(M), Run::worst());
     run.evaluate(X, f);
 
     Matrix P = X;  // personal bests
-    std::vector<double> pf = f;
-    Eigen::Index g = Eigen::Index(std::min_element(pf.begin(), pf.end()) - pf.begin());
+    std::vector<Fitness> pf = f;
+    Eigen::Index g = detail::best_index(std::span<const Fitness>(pf));
     Vector global = P.col(g);
-    double global_f = pf[std::size_t(g)];
+    Fitness global_f = pf[std::size_t(g)];
     run.end_initialization();
 
     // Moves particle i one step; returns nothing, X and V are updated in place.
@@ -74,7 +74,7 @@ void Pso::optimize(Run& run) const {
         if (settings_.asynchronous) {
             for (Eigen::Index i = 0; i < M && run.remaining_evaluations() > 0; ++i) {
                 move(i, w);
-                const double fi = run.evaluate(column(MatrixView(X), i));
+                const Fitness fi = run.evaluate_one(column(MatrixView(X), i));
                 if (fi < pf[std::size_t(i)]) {
                     pf[std::size_t(i)] = fi;
                     P.col(i) = X.col(i);
@@ -94,7 +94,7 @@ void Pso::optimize(Run& run) const {
                     P.col(i) = X.col(i);
                 }
             }
-            g = Eigen::Index(std::min_element(pf.begin(), pf.end()) - pf.begin());
+            g = detail::best_index(std::span<const Fitness>(pf));
             if (pf[std::size_t(g)] < global_f) {
                 global_f = pf[std::size_t(g)];
                 global = P.col(g);

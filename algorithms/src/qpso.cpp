@@ -31,15 +31,15 @@ void Qpso::optimize(Run& run) const {
     Random& rng = run.random();
 
     Matrix X(D, M);
-    detail::fill_uniform(X, box, rng);
-    std::vector<double> f(std::size_t(M), std::numeric_limits<double>::infinity());
+    run.initialize(X);
+    std::vector<Fitness> f(std::size_t(M), Run::worst());
     run.evaluate(X, f);
 
     Matrix P = X;  // personal bests
-    std::vector<double> pf = f;
+    std::vector<Fitness> pf = f;
     Eigen::Index g = detail::best_index(pf);
     Vector global = P.col(g);
-    double global_f = pf[std::size_t(g)];
+    Fitness global_f = pf[std::size_t(g)];
     Vector mbest(D);
     run.end_initialization();
     const detail::RunLength length(run, 10000 * std::uint64_t(D));

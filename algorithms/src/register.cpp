@@ -16,13 +16,21 @@ namespace {
 // encoding (one optimizer may have several names: pso, spso and theta-pso are one Pso).
 template <class O>
 void add_plain(Registry& registry, const std::string& name, const std::string& summary,
-               const std::string& encoding, const std::string& reference) {
-    registry.add(
-        AlgorithmEntry{{name, summary, O::parameters()},
-                       encoding,
-                       reference,
-                       [](const ParameterSet& p, const Registry&) { return AnyOptimizer(O(p)); }});
+               const std::string& encoding, const std::string& reference,
+               RunDefaults run_defaults = {}) {
+    AlgorithmEntry entry{{name, summary, O::parameters()},
+                         encoding,
+                         reference,
+                         [](const ParameterSet& p, const Registry&) { return AnyOptimizer(O(p)); }};
+    entry.run_defaults = run_defaults;
+    registry.add(std::move(entry));
 }
+
+// The paper's SPSO as its public code runs it: the death penalty (an infeasible path costs
+// +inf) and random paths uniform in the spherical box. The other names default to Deb's rules
+// and the problem's own start (for paths: near the straight line), which the paper leaves
+// open and the competitors need to reach its values (docs/reproduction.md).
+constexpr RunDefaults public_code_defaults{ConstraintRule::death, 1000.0, Initialization::uniform};
 
 }  // namespace
 
@@ -32,7 +40,7 @@ void register_components(Registry& registry) {
                    "Kennedy & Eberhart 1995; Phung & Ha 2021, section 3.1");
     add_plain<Pso>(registry, "spso",
                    "spherical vector-based PSO: pso with the spherical-chain encoding",
-                   "spherical-chain", "Phung & Ha 2021, section 4");
+                   "spherical-chain", "Phung & Ha 2021, section 4", public_code_defaults);
     add_plain<Pso>(registry, "theta-pso",
                    "phase angle-encoded PSO: pso with the phase-angle encoding", "phase-angle",
                    "Wei et al. 2008; Phung & Ha 2021, section 3.2");

@@ -1,5 +1,7 @@
 #include "starling/experiment.hpp"
 
+#include "starling/run_settings.hpp"
+
 #include "starling/error.hpp"
 #include "starling/random.hpp"
 
@@ -222,7 +224,8 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
     require_map(root, top);
     check_keys(root,
                {"name", "description", "seed", "runs", "termination", "problems", "algorithms",
-                "plugins", "trace_every", "statistics"},
+                "plugins", "trace_every", "statistics", "constraints", "penalty_weight",
+                "initialization"},
                top);
     Experiment e;
     e.file = file;
@@ -268,6 +271,14 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
     if (!root["algorithms"] || !root["algorithms"].IsSequence() || root["algorithms"].size() == 0)
         throw ConfigError(algorithms_at, "expected a non-empty list of algorithms");
     labels.clear();
+    // The run settings given for the whole experiment (constraints, penalty_weight,
+    // initialization) apply to every algorithm whose entry does not set them.
+    const ComponentInfo run_info{"the experiment", "", run_parameters(RunDefaults{})};
+    std::map<std::string, ParameterValue> experiment_run_settings;
+    for (const std::string& key : run_parameter_names())
+        if (root[key])
+            experiment_run_settings[key] =
+                parameter_from_yaml(*run_info.find(key), root[key], top.child(key));
     for (std::size_t i = 0; i < root["algorithms"].size(); ++i) {
         const YAML::Node node = root["algorithms"][i];
         const auto where = algorithms_at.index(i);
@@ -302,6 +313,8 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
         if (!encoding_entry)
             encoding_entry = &find_component(registry.encodings(), setup.encoding, "encoding",
                                              where.child("encoding"));
+        for (const auto& [key, value] : experiment_run_settings)
+            given.emplace(key, value);
         setup.parameters = resolve_parameters(entry.info, given, where);
         setup.encoding_parameters =
             resolve_parameters(encoding_entry->info, encoding_given, where.child("encoding"));

@@ -1,5 +1,7 @@
 #include "starling/registry.hpp"
 
+#include "starling/run_settings.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -45,6 +47,14 @@ const auto& lookup(const Map& map, const std::string& name, const std::string& k
 }  // namespace
 
 void Registry::add(AlgorithmEntry entry) {
+    // Every algorithm, a plugin's too, gets the settings the Run applies (run_settings.hpp).
+    for (const ParameterSpec& spec : run_parameters(entry.run_defaults)) {
+        if (entry.info.find(spec.name))
+            throw Error(fmt::format("algorithm '{}' (from {}) declares a parameter '{}', a name "
+                                    "reserved for the run's own settings",
+                                    entry.info.name, origin_, spec.name));
+        entry.info.parameters.push_back(spec);
+    }
     add_entry(algorithms_, std::move(entry), "algorithm", origin_);
 }
 void Registry::add(ProblemEntry entry) {

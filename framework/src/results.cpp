@@ -100,6 +100,7 @@ json run_record(const Experiment& experiment, const RunSpec& spec, const RunResu
     record["seed"] = spec.seed;
     record["best_fitness"] = number_or_null(result.best_fitness);
     record["feasible"] = result.evaluation.feasible;
+    record["violation"] = number_or_null(result.evaluation.violation);
     record["terms"] = terms;
     record["solution"] = result.solution;
     record["genotype"] = numbers(result.best_genotype);
@@ -124,7 +125,7 @@ std::string csv_from_records(std::vector<json> records) {
 
     static const char* columns[] = {"index",       "problem",     "algorithm",  "algorithm_name",
                                     "encoding",    "run",         "seed",       "best_fitness",
-                                    "feasible",    "evaluations", "iterations", "stop_reason",
+                                    "feasible",    "violation",   "evaluations", "iterations", "stop_reason",
                                     "wall_seconds"};
     std::string out;
     for (std::size_t i = 0; i < std::size(columns); ++i) {

@@ -261,9 +261,11 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
                 const AlgorithmSetup& algorithm = experiment.algorithms[spec.algorithm];
                 const AnyEncoding encoding = make_encoding(registry, algorithm.encoding,
                                                            algorithm.encoding_parameters, *problem);
-                RunResult result =
-                    solve(*problem, encoding, optimizers[spec.algorithm],
-                          run_termination(experiment, spec), spec.seed, {}, {}, algorithm.label);
+                RunOptions run_options;
+                run_options.settings = run_settings(algorithm.parameters);
+                RunResult result = solve(*problem, encoding, optimizers[spec.algorithm],
+                                         run_termination(experiment, spec), spec.seed, {},
+                                         run_options, algorithm.label);
                 std::string line;
                 if (appender)
                     line = results::run_record(experiment, spec, result, experiment.trace_every)

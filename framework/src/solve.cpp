@@ -1,6 +1,10 @@
 #include "starling/solve.hpp"
 
+#include <fmt/format.h>
+
+#include <atomic>
 #include <chrono>
+#include <iostream>
 
 namespace starling {
 
@@ -21,6 +25,14 @@ RunResult solve(const AnyProblem& problem, const AnyEncoding& encoding,
     run.notify_begin(info);
     optimizer.optimize(run);
     run.should_stop();  // settles the stop reason when the optimizer ended on its own
+    if (run.fell_back_to_cost()) {
+        static std::atomic<bool> said{false};
+        if (!said.exchange(true))
+            std::cerr << fmt::format(
+                "starling: note: problem '{}' measures no constraint violation, so under "
+                "constraints: {} its infeasible (+inf) solutions compare by cost alone\n",
+                problem.name(), to_string(options.settings.constraints.rule));
+    }
 
     RunResult result;
     result.best_fitness = run.best_fitness();

@@ -28,15 +28,19 @@ inline void fill_uniform(MatrixOut X, const Bounds& box, Random& rng) {
             X(d, i) = rng.uniform(box.lower[d], box.upper[d]);
 }
 
-// The first index of the smallest value (0 for an empty span). Fitness is never NaN (the
-// framework reads NaN as +inf), so the comparison is a strict weak order.
-inline Eigen::Index best_index(std::span<const double> f) {
+// The first index of the best value (0 for an empty span). Fitness compares by the run's
+// constraint rule and is never NaN, so the comparison is a strict weak order.
+template <class F>
+Eigen::Index best_index(std::span<const F> f) {
     return Eigen::Index(std::min_element(f.begin(), f.end()) - f.begin());
+}
+inline Eigen::Index best_index(const std::vector<Fitness>& f) {
+    return best_index(std::span<const Fitness>(f));
 }
 
 // Sorts `order` (resized to f.size()) so that f[order[0]] <= f[order[1]] <= ...; ties keep index
 // order, so a population of equal (e.g. all infinite) values ranks deterministically.
-inline void rank_by_fitness(std::span<const double> f, std::vector<std::size_t>& order) {
+inline void rank_by_fitness(std::span<const Fitness> f, std::vector<std::size_t>& order) {
     order.resize(f.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(),
@@ -46,7 +50,7 @@ inline void rank_by_fitness(std::span<const double> f, std::vector<std::size_t>&
 // The same ranking with ties broken at random instead of by index. For algorithms whose
 // individuals keep their index from one generation to the next (L-SHADE), index order would
 // favour the same few individuals on a plateau (an all-infeasible population).
-inline void rank_by_fitness(std::span<const double> f, std::vector<std::size_t>& order,
+inline void rank_by_fitness(std::span<const Fitness> f, std::vector<std::size_t>& order,
                             Random& rng) {
     order.resize(f.size());
     std::iota(order.begin(), order.end(), std::size_t{0});

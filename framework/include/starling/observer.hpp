@@ -24,14 +24,16 @@ struct RunInfo {
 struct Progress {
     std::uint64_t iteration = 0;
     std::uint64_t evaluations = 0;
-    double best_fitness = 0.0;
+    double best_fitness = 0.0;  // +inf while the best so far is infeasible
     double elapsed_seconds = 0.0;
+    double best_violation = 0.0;  // the best so far's constraint violation (0 when feasible)
 };
 
 struct TracePoint {
     std::uint64_t iteration = 0;
     std::uint64_t evaluations = 0;
     double best_fitness = 0.0;
+    double best_violation = 0.0;
 };
 
 struct RunResult;
@@ -50,7 +52,7 @@ class Observer {
 class TraceRecorder final : public Observer {
   public:
     Verdict on_iteration(const Progress& p) override {
-        trace_.push_back({p.iteration, p.evaluations, p.best_fitness});
+        trace_.push_back({p.iteration, p.evaluations, p.best_fitness, p.best_violation});
         return Verdict::proceed;
     }
     const std::vector<TracePoint>& trace() const { return trace_; }

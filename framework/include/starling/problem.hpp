@@ -9,11 +9,19 @@
 //   known_optimum() -> optional<KnownOptimum>;
 //   describe_solution(x) -> json   a solution as users want to read it (waypoints...);
 //   metadata() -> json   what a report needs to draw the problem (scenario file, DEM...).
+//   evaluate_constrained(x) -> ConstrainedCost   the cost and the constraint violation (>= 0,
+//       0 = feasible; constraints.hpp), and optionally evaluate_constrained_batch(X, out).
+//       evaluate(x) stays the death-penalised value (+inf when infeasible), so a caller that
+//       knows nothing of constraints never takes an infeasible solution for a good one;
+//   sample_initial(x, rng)   one decision vector from the problem's own initial distribution
+//       (run_settings.hpp: initialization: problem).
 //
 // Threading: evaluate() is const but a problem may keep mutable scratch space, so one problem
 // object is used by one thread at a time. AnyProblem copies are deep (clone), and large
 // immutable data (terrain) is shared between copies through shared_ptr<const T>.
 
+#include "starling/constraints.hpp"
+#include "starling/random.hpp"
 #include "starling/types.hpp"
 
 #include <nlohmann/json.hpp>
@@ -59,10 +67,26 @@ concept HasMetadata = requires(const P& p) {
     { p.metadata() } -> std::convertible_to<nlohmann::json>;
 };
 
+template <class P>
+concept HasConstrainedEvaluate = requires(const P& p, std::span<const double> x) {
+    { p.evaluate_constrained(x) } -> std::convertible_to<ConstrainedCost>;
+};
+template <class P>
+concept HasConstrainedBatch =
+    requires(const P& p, const MatrixView& X, std::span<ConstrainedCost> out) {
+    p.evaluate_constrained_batch(X, out);
+};
+template <class P>
+concept HasInitialSampler = requires(const P& p, std::span<double> x, Random& rng) {
+    p.sample_initial(x, rng);
+};
+
 // NaN is never a fitness: it is read as +inf (infeasible), so comparisons stay well-defined.
 inline double sanitize_fitness(double f) {
     return f != f ? std::numeric_limits<double>::infinity() : f;
 }
+
+[[noreturn]] void throw_no_initial_sampler(const std::string& problem);
 
 class AnyProblem {
   public:
@@ -91,6 +115,15 @@ class AnyProblem {
     void evaluate_batch(const MatrixView& X, std::span<double> out) const {
         self_->evaluate_batch(X, out);
     }
+    // Costs and violations of every column of X. A problem without a violation measure reports
+    // its cost with violation 0 (measures_violation() is false).
+    void evaluate_constrained_batch(const MatrixView& X, std::span<ConstrainedCost> out) const {
+        self_->evaluate_constrained_batch(X, out);
+    }
+    bool measures_violation() const { return self_->measures_violation(); }
+    bool has_initial_sampler() const { return self_->has_initial_sampler(); }
+    // Throws starling::Error when the problem has no initial distribution of its own.
+    void sample_initial(std::span<double> x, Random& rng) const { self_->sample_initial(x, rng); }
     Evaluation terms(std::span<const double> x) const { return self_->terms(x); }
     std::optional<ChainAnchor> anchor() const { return self_->anchor(); }
     std::optional<KnownOptimum> known_optimum() const { return self_->known_optimum(); }
@@ -115,6 +148,11 @@ class AnyProblem {
         virtual const Bounds& bounds() const = 0;
         virtual double evaluate(std::span<const double> x) const = 0;
         virtual void evaluate_batch(const MatrixView& X, std::span<double> out) const = 0;
+        virtual void evaluate_constrained_batch(const MatrixView& X,
+                                                std::span<ConstrainedCost> out) const = 0;
+        virtual bool measures_violation() const = 0;
+        virtual bool has_initial_sampler() const = 0;
+        virtual void sample_initial(std::span<double> x, Random& rng) const = 0;
         virtual Evaluation terms(std::span<const double> x) const = 0;
         virtual std::optional<ChainAnchor> anchor() const = 0;
         virtual std::optional<KnownOptimum> known_optimum() const = 0;
@@ -141,11 +179,41 @@ class AnyProblem {
                     out[std::size_t(j)] = sanitize_fitness(value.evaluate(column(X, j)));
             }
         }
+        void evaluate_constrained_batch(const MatrixView& X,
+                                        std::span<ConstrainedCost> out) const override {
+            if constexpr (HasConstrainedBatch<P>) {
+                value.evaluate_constrained_batch(X, out);
+            } else {
+                for (Eigen::Index j = 0; j < X.cols(); ++j) {
+                    if constexpr (HasConstrainedEvaluate<P>)
+                        out[std::size_t(j)] = value.evaluate_constrained(column(X, j));
+                    else
+                        out[std::size_t(j)] = {sanitize_fitness(value.evaluate(column(X, j))), 0.0};
+                }
+            }
+        }
+        bool measures_violation() const override {
+            return HasConstrainedEvaluate<P> || HasConstrainedBatch<P>;
+        }
+        bool has_initial_sampler() const override { return HasInitialSampler<P>; }
+        void sample_initial(std::span<double> x, Random& rng) const override {
+            if constexpr (HasInitialSampler<P>)
+                value.sample_initial(x, rng);
+            else
+                throw_no_initial_sampler(value.name());
+        }
         Evaluation terms(std::span<const double> x) const override {
             if constexpr (HasTerms<P>) {
                 Evaluation e = value.terms(x);
                 e.fitness = sanitize_fitness(e.fitness);
                 return e;
+            } else if constexpr (HasConstrainedEvaluate<P>) {
+                const ConstrainedCost c = value.evaluate_constrained(x);
+                const bool feasible = c.violation == 0.0 && sanitize_fitness(c.cost) <
+                                                                std::numeric_limits<double>::infinity();
+                return Evaluation{feasible ? sanitize_fitness(c.cost)
+                                           : std::numeric_limits<double>::infinity(),
+                                  feasible, {}, c.violation};
             } else {
                 double f = sanitize_fitness(value.evaluate(x));
                 return Evaluation{f, f < std::numeric_limits<double>::infinity(), {}};

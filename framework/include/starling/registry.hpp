@@ -8,6 +8,7 @@
 #include "starling/optimizer.hpp"
 #include "starling/parameters.hpp"
 #include "starling/problem.hpp"
+#include "starling/run_settings.hpp"
 #include "starling/variation.hpp"
 
 #include <filesystem>
@@ -34,6 +35,9 @@ struct AlgorithmEntry {
     // The registry is passed so an optimizer can look up named operators (see variation.hpp).
     std::function<AnyOptimizer(const ParameterSet&, const class Registry&)> make;
     std::string origin;  // set by the registry: "built-in" or the plugin file
+    // The defaults of the run's own settings for this name (constraint rule, initialization);
+    // the registry adds them to info.parameters (run_settings.hpp).
+    RunDefaults run_defaults{};
 };
 
 struct ProblemEntry {

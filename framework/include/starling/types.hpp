@@ -53,12 +53,14 @@ struct CostTerm {
     double value = 0.0;
 };
 
-// A full evaluation: the scalar fitness the optimizer minimises, whether the solution is
-// feasible, and the named terms it is made of.
+// A full evaluation: the fitness (the cost of a feasible solution, +inf for an infeasible
+// one), whether the solution is feasible, the named terms it is made of and how far it is from
+// feasible (the constraint violation, 0 when feasible or when the problem cannot measure it).
 struct Evaluation {
     double fitness = 0.0;
     bool feasible = true;
     std::vector<CostTerm> terms;
+    double violation = 0.0;
 };
 
 // Where a chain of points starts and where it is heading. A problem whose decision vector is a

@@ -235,8 +235,10 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
         make_encoding(registry, encoding_name, encoding_parameters, problem);
     const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
 
+    RunOptions run_options;
+    run_options.settings = run_settings(algorithm_parameters);
     const RunResult result =
-        solve(problem, encoding, optimizer, termination, seed, {}, {}, algorithm_name);
+        solve(problem, encoding, optimizer, termination, seed, {}, run_options, algorithm_name);
 
     nlohmann::json terms = nlohmann::json::object();
     for (const auto& t : result.evaluation.terms)

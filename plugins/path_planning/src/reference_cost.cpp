@@ -75,9 +75,10 @@ ReferenceCost::ReferenceCost(std::shared_ptr<const PathModel> model)
     next_nonzero_.resize(n - 1);
 }
 
-double ReferenceCost::threat_cost(std::size_t points, bool stop_at_infinity) const {
+ReferenceCost::ThreatTally ReferenceCost::threat_cost(std::size_t points,
+                                                      bool stop_at_collision) const {
     // MyCost.m's order: threats outside, segments inside.
-    double cost = 0.0;
+    ThreatTally tally;
     for (const ThreatBand& t : threats_) {
         for (std::size_t s = 0; s + 1 < points; ++s) {
             // The distance to the segment is at least the distance to its bounding box: a
@@ -90,14 +91,15 @@ double ReferenceCost::threat_cost(std::size_t points, bool stop_at_infinity) con
                 distance_to_segment(t.x, t.y, px_[s], py_[s], px_[s + 1], py_[s + 1], sl_[s]);
             if (d > t.outer) continue;
             if (d < t.collision) {
-                cost = infinity;
-                if (stop_at_infinity) return cost;
+                ++tally.collisions;
+                tally.depth += t.collision - d;
+                if (stop_at_collision) return tally;
             } else {
-                cost += t.outer - d;
+                tally.band += t.outer - d;
             }
         }
     }
-    return cost;
+    return tally;
 }
 
 double ReferenceCost::smoothness_cost(std::size_t points) const {
@@ -146,7 +148,8 @@ double ReferenceCost::smoothness_cost(std::size_t points) const {
     return cost;
 }
 
-double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) const {
+bool ReferenceCost::load_path(std::span<const double> x, double& altitude_cost,
+                              double& below_ground) const {
     const std::size_t waypoints = model_->points();
     const std::size_t points = waypoints + 2;
     if (x.size() != 3 * waypoints) throw Error("uav-path: decision vector of the wrong size");
@@ -157,27 +160,40 @@ double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdo
     px_[0] = model_->start[0];
     py_[0] = model_->start[1];
     pz_[0] = start_altitude_;
-    double altitude_cost = 0.0;
+    altitude_cost = 0.0;
+    below_ground = 0.0;
     for (std::size_t k = 0, i = 0; k < waypoints; ++k, i += 3) {
         const double X = x[i], Y = x[i + 1], Z = x[i + 2];
         // MATLAB's round (halves away from zero) lands on [1, columns] exactly for X in
         // [0.5, columns + 0.5); there it equals truncating X + 0.5, which is exact below 2^52
         // or rounds only across a power of two, where both give the same integer.
-        if (!(X >= 0.5 && X < max_column + 0.5 && Y >= 0.5 && Y < max_row + 0.5)) {
-            // Off the grid: the public code would fail to index H; the path is infeasible.
-            if (breakdown) *breakdown = {{infinity, infinity, infinity, infinity}, infinity, false};
-            return infinity;
-        }
+        // Off the grid the public code would fail to index H: the path is infeasible.
+        if (!(X >= 0.5 && X < max_column + 0.5 && Y >= 0.5 && Y < max_row + 0.5)) return false;
         const auto column = std::size_t(X + 0.5), row = std::size_t(Y + 0.5);
         const float ground = heights[(row - 1) * columns + column - 1];
         px_[k + 1] = X;
         py_[k + 1] = Y;
         pz_[k + 1] = double(float(Z) + ground);  // single precision, as MATLAB's double + single
-        altitude_cost += Z < 0.0 ? infinity : std::abs(Z - altitude_middle_);
+        altitude_cost += std::abs(Z - altitude_middle_);
+        if (Z < 0.0) below_ground -= Z;  // MyCost.m: J3 = inf
     }
     px_[points - 1] = model_->goal[0];
     py_[points - 1] = model_->goal[1];
     pz_[points - 1] = goal_altitude_;
+    return true;
+}
+
+double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) const {
+    const std::size_t points = model_->points() + 2;
+    double altitude_cost = 0.0, below_ground = 0.0;
+    if (!load_path(x, altitude_cost, below_ground)) {
+        if (breakdown)
+            *breakdown = {{infinity, infinity, infinity, infinity}, infinity, false, infinity,
+                          infinity};
+        return infinity;
+    }
+    const double finite_altitude = altitude_cost;
+    if (below_ground > 0.0) altitude_cost = infinity;
 
     double length = 0.0;
     for (std::size_t s = 0; s + 1 < points; ++s) {
@@ -190,7 +206,8 @@ double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdo
                    std::min(py_[s], py_[s + 1]), std::max(py_[s], py_[s + 1])};
     }
 
-    const double threats = threat_cost(points, breakdown == nullptr);
+    const ThreatTally tally = threat_cost(points, breakdown == nullptr);
+    const double threats = tally.collisions ? infinity : tally.band;
     if (!breakdown && (threats == infinity || altitude_cost == infinity)) return infinity;
     const double smoothness = smoothness_cost(points);
     const auto& b = model_->weights;
@@ -199,8 +216,22 @@ double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdo
         breakdown->terms = {length, threats, altitude_cost, smoothness};
         breakdown->total = total;
         breakdown->feasible = total < infinity;
+        breakdown->violation = tally.depth + below_ground;
+        // Each collision counts the band's edge value (R + D + S) - (R + D) = S.
+        const double relaxed_threats =
+            tally.band + double(tally.collisions) * model_->danger_distance;
+        breakdown->relaxed_total = tally.collisions || below_ground > 0.0
+                                       ? b[0] * length + b[1] * relaxed_threats +
+                                             b[2] * finite_altitude + b[3] * smoothness
+                                       : total;
     }
     return total;
+}
+
+ConstrainedCost ReferenceCost::evaluate_constrained(std::span<const double> x) const {
+    CostBreakdown b;
+    evaluate(x, &b);
+    return {b.relaxed_total, b.violation};
 }
 
 }  // namespace starling::path_planning

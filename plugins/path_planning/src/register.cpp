@@ -30,12 +30,16 @@ void register_components(Registry& registry) {
                             "0: the scenario's"),
           choice_parameter("mode", "scenario", {"scenario", "reference", "safe"},
                            "cost model: reference (the public code's), safe (metres, real "
-                           "flight checks), scenario (the file's own)")}},
+                           "flight checks), scenario (the file's own)"),
+          real_parameter("corridor", UavPathProblem::default_corridor, 0.0, 10.0,
+                         "initialization: problem starts waypoints near the straight start-goal "
+                         "line, offset by up to this fraction of its length in x and y")}},
         [](const ParameterSet& p, const ProblemContext& context) {
             std::filesystem::path file = p.text("scenario");
             if (file.is_relative()) file = context.base_directory / file;
             return AnyProblem(
-                make_uav_path_problem(file, mode_parameter(p), std::size_t(p.integer("nodes"))));
+                make_uav_path_problem(file, mode_parameter(p), std::size_t(p.integer("nodes")),
+                                      p.real("corridor")));
         },
         // The label is part of every run's seed, so it depends on the parameters alone: the
         // scenario's stem, plus -n<nodes> when a number of nodes is given.

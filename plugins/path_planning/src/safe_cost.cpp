@@ -127,8 +127,20 @@ bool SafeCost::segment_clears_ground(std::size_t s) const {
     return samples_clear_ground(s, Terrain::block_levels - 1, 1, std::size_t(samples) - 1, samples);
 }
 
-double SafeCost::threat_cost(std::size_t points, bool stop_at_infinity) const {
-    double cost = 0.0;
+double SafeCost::ground_shortfall(std::size_t s) const {
+    const double samples = std::ceil(sl_[s] / sample_step_);
+    double worst = 0.0;
+    for (double k = 1.0; k < samples; k += 1.0) {
+        const double t = k / samples;
+        const double ground = terrain_->height_at(px_[s] + t * sx_[s], py_[s] + t * sy_[s]);
+        const double agl = pz_[s] + t * (pz_[s + 1] - pz_[s]) - ground;
+        worst = std::max(worst, model_->ground_clearance - agl);
+    }
+    return worst;
+}
+
+SafeCost::ThreatTally SafeCost::threat_cost(std::size_t points, bool stop_at_collision) const {
+    ThreatTally tally;
     for (const ThreatZone& t : threats_) {
         for (std::size_t s = 0; s + 1 < points; ++s) {
             const double ax = px_[s], ay = py_[s], bx = px_[s + 1], by = py_[s + 1];
@@ -144,14 +156,15 @@ double SafeCost::threat_cost(std::size_t points, bool stop_at_infinity) const {
             }
             if (d > t.outer) continue;
             if (d <= t.collision) {
-                cost = infinity;
-                if (stop_at_infinity) return cost;
+                ++tally.collisions;
+                tally.depth += t.collision - d;
+                if (stop_at_collision) return tally;
             } else {
-                cost += t.outer - d;
+                tally.band += t.outer - d;
             }
         }
     }
-    return cost;
+    return tally;
 }
 
 double SafeCost::smoothness_cost(std::size_t points) const {
@@ -187,16 +200,20 @@ double SafeCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) c
     const std::size_t points = waypoints + 2;
     if (x.size() != 3 * waypoints) throw Error("uav-path: decision vector of the wrong size");
     const double middle = (m.altitude_max + m.altitude_min) / 2.0;
+    const double lowest = std::max(m.altitude_min, m.ground_clearance);
 
     px_[0] = m.start[0];
     py_[0] = m.start[1];
     pz_[0] = start_altitude_;
     agl_[0] = m.start[2];
-    double altitude_cost = 0.0;
+    double altitude_cost = 0.0;   // eq. 3 summed, whether or not in the band
+    double out_of_band = 0.0;     // metres outside [max(h_min, clearance), h_max], summed
     for (std::size_t k = 0, i = 0; k < waypoints; ++k, i += 3) {
         const double X = x[i], Y = x[i + 1], h = x[i + 2];
         if (!terrain_->inside_map(X, Y) || !std::isfinite(h)) {
-            if (breakdown) *breakdown = {{infinity, infinity, infinity, infinity}, infinity, false};
+            if (breakdown)
+                *breakdown = {{infinity, infinity, infinity, infinity}, infinity, false, infinity,
+                              infinity};
             return infinity;
         }
         px_[k + 1] = X;
@@ -204,15 +221,14 @@ double SafeCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) c
         pz_[k + 1] = h + terrain_->height_at(X, Y);
         agl_[k + 1] = h;
         // Eq. 3: inside the band costs the distance to its middle; outside is infeasible.
-        altitude_cost += (h >= m.altitude_min && h <= m.altitude_max && h >= m.ground_clearance)
-                             ? std::abs(h - middle)
-                             : infinity;
+        altitude_cost += std::abs(h - middle);
+        out_of_band += h < lowest ? lowest - h : (h > m.altitude_max ? h - m.altitude_max : 0.0);
     }
     px_[points - 1] = m.goal[0];
     py_[points - 1] = m.goal[1];
     pz_[points - 1] = goal_altitude_;
     agl_[points - 1] = m.goal[2];
-    if (!breakdown && altitude_cost == infinity) return infinity;
+    if (!breakdown && out_of_band > 0.0) return infinity;
 
     double length = 0.0;
     for (std::size_t s = 0; s + 1 < points; ++s) {
@@ -223,24 +239,41 @@ double SafeCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) c
         sl_[s] = std::sqrt(dx * dx + dy * dy);
     }
 
-    const double threats = threat_cost(points, breakdown == nullptr);
-    if (!breakdown && threats == infinity) return infinity;
-    for (std::size_t s = 0; s + 1 < points && altitude_cost < infinity; ++s)
-        if (!segment_clears_ground(s)) altitude_cost = infinity;
-    if (!breakdown && altitude_cost == infinity) return infinity;
+    const ThreatTally tally = threat_cost(points, breakdown == nullptr);
+    if (!breakdown && tally.collisions) return infinity;
+    double below_clearance = 0.0;
+    for (std::size_t s = 0; s + 1 < points; ++s) {
+        if (segment_clears_ground(s)) continue;
+        if (!breakdown) return infinity;
+        below_clearance += ground_shortfall(s);
+    }
+    const bool feasible = out_of_band == 0.0 && tally.collisions == 0 && below_clearance == 0.0;
 
     const double smoothness = smoothness_cost(points);
-    const std::array<double, 4> terms{length, threats, altitude_cost, smoothness};
-    const bool feasible =
-        std::all_of(terms.begin(), terms.end(), [](double t) { return t < infinity; });
-    double total = infinity;
-    if (feasible) {
-        total = 0.0;
-        for (std::size_t k = 0; k < 4; ++k)
-            total += m.weights[k] * terms[k];
+    auto weighted = [&](double threats, double altitude) {
+        return m.weights[0] * length + m.weights[1] * threats + m.weights[2] * altitude +
+               m.weights[3] * smoothness;
+    };
+    const double total = feasible ? weighted(tally.band, altitude_cost) : infinity;
+    if (breakdown) {
+        const std::array<double, 4> terms{
+            length, tally.collisions ? infinity : tally.band,
+            out_of_band > 0.0 || below_clearance > 0.0 ? infinity : altitude_cost, smoothness};
+        *breakdown = {terms,
+                      total,
+                      feasible,
+                      tally.depth + out_of_band + below_clearance,
+                      feasible ? total
+                               : weighted(tally.band + double(tally.collisions) * m.danger_distance,
+                                          altitude_cost)};
     }
-    if (breakdown) *breakdown = {terms, total, feasible};
     return total;
+}
+
+ConstrainedCost SafeCost::evaluate_constrained(std::span<const double> x) const {
+    CostBreakdown b;
+    evaluate(x, &b);
+    return {b.relaxed_total, b.violation};
 }
 
 }  // namespace starling::path_planning

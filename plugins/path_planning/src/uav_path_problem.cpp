@@ -3,6 +3,9 @@
 #include "starling/error.hpp"
 #include "starling/results.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,7 +26,10 @@ std::vector<std::size_t> sample_indices(std::size_t count, std::size_t limit) {
 
 }  // namespace
 
-UavPathProblem::UavPathProblem(std::shared_ptr<const PathModel> model) : model_(std::move(model)) {
+UavPathProblem::UavPathProblem(std::shared_ptr<const PathModel> model, double corridor)
+    : model_(std::move(model)), corridor_(corridor) {
+    if (!(corridor_ >= 0.0) || !std::isfinite(corridor_))
+        throw Error(fmt::format("uav-path: corridor must be a finite number >= 0, got {}", corridor_));
     const PathModel& m = *model_;
     const auto d = Eigen::Index(3 * m.points());
     Vector lo(d), hi(d);
@@ -51,11 +57,27 @@ CostBreakdown UavPathProblem::breakdown(std::span<const double> x) const {
     return b;
 }
 
+void UavPathProblem::sample_initial(std::span<double> x, Random& rng) const {
+    const PathModel& m = *model_;
+    const std::size_t waypoints = m.points();
+    if (x.size() != 3 * waypoints) throw Error("uav-path: decision vector of the wrong size");
+    const double dx = m.goal[0] - m.start[0], dy = m.goal[1] - m.start[1];
+    const double reach = corridor_ * std::sqrt(dx * dx + dy * dy);
+    for (std::size_t k = 0; k < waypoints; ++k) {
+        const double t = double(k + 1) / double(waypoints + 1);
+        const double ox = rng.uniform(-reach, reach), oy = rng.uniform(-reach, reach);
+        x[3 * k] = std::clamp(m.start[0] + t * dx + ox, m.x_min, m.x_max);
+        x[3 * k + 1] = std::clamp(m.start[1] + t * dy + oy, m.y_min, m.y_max);
+        x[3 * k + 2] = rng.uniform(m.altitude_min, m.altitude_max);
+    }
+}
+
 Evaluation UavPathProblem::terms(std::span<const double> x) const {
     const CostBreakdown b = breakdown(x);
     Evaluation e;
     e.fitness = b.total;
     e.feasible = b.feasible;
+    e.violation = b.violation;
     e.terms = {{"F1", b.terms[0]}, {"F2", b.terms[1]}, {"F3", b.terms[2]}, {"F4", b.terms[3]}};
     return e;
 }
@@ -142,8 +164,9 @@ nlohmann::json UavPathProblem::metadata() const {
 }
 
 UavPathProblem make_uav_path_problem(const std::filesystem::path& scenario_file,
-                                     std::optional<CostMode> mode, std::size_t nodes) {
-    return UavPathProblem(build_path_model(load_scenario(scenario_file), mode, nodes));
+                                     std::optional<CostMode> mode, std::size_t nodes,
+                                     double corridor) {
+    return UavPathProblem(build_path_model(load_scenario(scenario_file), mode, nodes), corridor);
 }
 
 }  // namespace starling::path_planning

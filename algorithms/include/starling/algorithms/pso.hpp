@@ -5,9 +5,10 @@
 // put back on the boundary with its velocity reversed. With the spherical-chain encoding this is
 // SPSO; with phase-angle, theta-PSO. The encoding is the only difference.
 //
-// update = synchronous (the paper's algorithm 1): the whole swarm moves, is evaluated as one
-// batch, then the global best is updated. update = asynchronous (the public code): the global
-// best is updated as soon as any particle improves on it, particle by particle.
+// update = asynchronous (the default, the public code's loop): the global best is updated as
+// soon as any particle improves on it, particle by particle. update = synchronous (the paper's
+// algorithm 1): the whole swarm moves, is evaluated as one batch, then the global best moves.
+// Solutions compare by the run's constraint rule (constraints.hpp).
 
 #include "starling/optimizer.hpp"
 #include "starling/parameters.hpp"
@@ -23,7 +24,7 @@ class Pso {
         double c1 = 1.5;
         double c2 = 1.5;
         double velocity_fraction = 0.5;
-        bool asynchronous = false;
+        bool asynchronous = true;
     };
 
     explicit Pso(Settings settings) : settings_(settings) {}

@@ -10,6 +10,11 @@ struct CostBreakdown {
     std::array<double, 4> terms{};
     double total = 0.0;  // b1 F1 + b2 F2 + b3 F3 + b4 F4; +inf when any term is infinite
     bool feasible = false;
+    // How far the path is from feasible (0 when it is): see uav_path_problem.hpp.
+    double violation = 0.0;
+    // The total with each hard constraint's term at its boundary value instead of +inf (what
+    // the penalty and Deb's rules compare); equals total for a feasible path.
+    double relaxed_total = 0.0;
 };
 
 }  // namespace starling::path_planning

@@ -12,6 +12,7 @@
 
 #include "starling/path_planning/cost_breakdown.hpp"
 #include "starling/path_planning/path_model.hpp"
+#include "starling/constraints.hpp"
 
 #include <memory>
 #include <span>
@@ -27,6 +28,11 @@ class ReferenceCost {
     // weighted cost, +inf when infeasible. Without a breakdown it stops at the first infinite
     // term; with one, every term is computed.
     double evaluate(std::span<const double> x, CostBreakdown* breakdown = nullptr) const;
+    // The cost with collisions at the band's edge value (danger distance per threat and segment)
+    // instead of +inf, and the violation: the summed depth, in pixels, of every segment's
+    // reach into a threat's collision zone (R + drone size), plus any height below 0 m.
+    // Equals evaluate() and 0 on a feasible path.
+    ConstrainedCost evaluate_constrained(std::span<const double> x) const;
 
   private:
     struct ThreatBand {
@@ -38,7 +44,14 @@ class ReferenceCost {
     struct Box {
         double x_min, x_max, y_min, y_max;
     };
-    double threat_cost(std::size_t points, bool stop_at_infinity) const;
+    struct ThreatTally {
+        double band = 0.0;         // the public code's finite part: (R + D + S) - d per pair
+        std::size_t collisions = 0;
+        double depth = 0.0;        // summed (R + D) - d over the colliding pairs
+    };
+    // Fills the path points and segments; false when a waypoint is off the grid.
+    bool load_path(std::span<const double> x, double& altitude_cost, double& below_ground) const;
+    ThreatTally threat_cost(std::size_t points, bool stop_at_collision) const;
     double smoothness_cost(std::size_t points) const;
 
     std::shared_ptr<const PathModel> model_;

@@ -13,6 +13,7 @@
 
 #include "starling/path_planning/cost_breakdown.hpp"
 #include "starling/path_planning/path_model.hpp"
+#include "starling/constraints.hpp"
 
 #include <memory>
 #include <span>
@@ -26,6 +27,12 @@ class SafeCost {
 
     // x: the N decision points interleaved (x, y, height above ground), metres.
     double evaluate(std::span<const double> x, CostBreakdown* breakdown = nullptr) const;
+    // The cost with every hard constraint at its boundary value instead of +inf (a collision
+    // counts the danger distance, a height outside the band its distance to the middle), and
+    // the violation in metres: the summed depth of segments into collision zones (R + D), of
+    // waypoints outside the height band, and of segments below the ground clearance (the worst
+    // sample of each). Equals evaluate() and 0 on a feasible path.
+    ConstrainedCost evaluate_constrained(std::span<const double> x) const;
 
     // The least clearance between the segment a-b (x, y, absolute altitude) and the threat's
     // solid cylinder (radius, from below the ground up to `top`): the paper's d - R.
@@ -39,10 +46,17 @@ class SafeCost {
         double outer;      // R + D + S
         double top;        // absolute altitude of the top; +inf without one
     };
+    struct ThreatTally {
+        double band = 0.0;  // (R + D + S) - d per pair within the band
+        std::size_t collisions = 0;
+        double depth = 0.0;  // summed (R + D) - d over the colliding pairs
+    };
     bool segment_clears_ground(std::size_t s) const;
+    // How far below the ground clearance the segment's lowest sample is (0 when it clears).
+    double ground_shortfall(std::size_t s) const;
     bool samples_clear_ground(std::size_t s, std::size_t level, std::size_t first, std::size_t last,
                               double samples) const;
-    double threat_cost(std::size_t points, bool stop_at_infinity) const;
+    ThreatTally threat_cost(std::size_t points, bool stop_at_collision) const;
     double smoothness_cost(std::size_t points) const;
 
     std::shared_ptr<const PathModel> model_;

@@ -6,6 +6,16 @@
 // safe: metres), z the height above the ground in metres. bounds(): the map for x and y,
 // [h_min, h_max] for z. anchor(): start and goal, so chained encodings (spherical-chain) build
 // the paper's search box. terms(): F1..F4 unweighted and the weighted total.
+//
+// Constraints: evaluate() is the mode's cost, +inf when the path is infeasible (the public
+// code's death penalty). evaluate_constrained() gives the cost with each hard constraint at its
+// boundary value and the violation (how deep the path reaches into collision zones, outside the
+// height band or below the ground clearance; reference_cost.hpp and safe_cost.hpp), so the
+// constraint rules can tell a nearly flyable path from a hopeless one.
+//
+// Initial distribution (initialization: problem): waypoint i of N lies at i / (N + 1) of the
+// way along the straight start-goal line, moved by a uniform offset of up to `corridor` times
+// the start-goal distance in x and in y (clamped to the map), at a height uniform in the band.
 
 #include "starling/path_planning/path_model.hpp"
 #include "starling/path_planning/reference_cost.hpp"
@@ -28,7 +38,9 @@ struct PathPoint {
 
 class UavPathProblem {
   public:
-    explicit UavPathProblem(std::shared_ptr<const PathModel> model);
+    explicit UavPathProblem(std::shared_ptr<const PathModel> model,
+                            double corridor = default_corridor);
+    static constexpr double default_corridor = 0.1;
 
     std::string name() const { return "uav-path"; }
     std::size_t dimension() const { return 3 * model_->points(); }
@@ -36,6 +48,10 @@ class UavPathProblem {
     double evaluate(std::span<const double> x) const {
         return reference_ ? reference_->evaluate(x) : safe_->evaluate(x);
     }
+    ConstrainedCost evaluate_constrained(std::span<const double> x) const {
+        return reference_ ? reference_->evaluate_constrained(x) : safe_->evaluate_constrained(x);
+    }
+    void sample_initial(std::span<double> x, Random& rng) const;
     CostBreakdown breakdown(std::span<const double> x) const;
     Evaluation terms(std::span<const double> x) const;
     std::optional<ChainAnchor> anchor() const;
@@ -50,6 +66,7 @@ class UavPathProblem {
   private:
     std::shared_ptr<const PathModel> model_;
     Bounds bounds_;
+    double corridor_;
     std::optional<ReferenceCost> reference_;
     std::optional<SafeCost> safe_;
 };
@@ -58,7 +75,8 @@ class UavPathProblem {
 // the scenario's own.
 UavPathProblem make_uav_path_problem(const std::filesystem::path& scenario_file,
                                      std::optional<CostMode> mode = std::nullopt,
-                                     std::size_t nodes = 0);
+                                     std::size_t nodes = 0,
+                                     double corridor = UavPathProblem::default_corridor);
 
 // A terrain grid of at most `limit` x `limit` samples for drawing, in the mode's map units.
 nlohmann::json terrain_preview(const PathModel& model, std::size_t limit = 256);
