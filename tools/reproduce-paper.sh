@@ -1,7 +1,8 @@
 #!/bin/sh
-# Regenerates the paper's tables 1-3 (Phung & Ha 2021): runs the three experiments of
-# configs/experiments/paper-table{1,2,3}.yaml, prints each table in the paper's layout
-# (Markdown and LaTeX), and makes the report when `starling report` is available.
+# Regenerates the paper's tables 1-3 (Phung & Ha 2021) twice: in the paper's units (the public
+# code's cost, configs/experiments/paper-table{1,2,3}.yaml) and in the safe mode's metres
+# (paper-table{1,2,3}-safe.yaml). Prints each table in the paper's layout (Markdown and LaTeX)
+# and makes the report when `starling report` is available.
 #
 #   tools/reproduce-paper.sh [OUT] [THREADS]
 #
@@ -30,8 +31,13 @@ timing="$out/timing.md"
     echo
 } > "$timing"
 
-for table in 1 2 3; do
+tables="1 2 3 1-safe 2-safe 3-safe"
+for table in $tables; do
     dir="$out/table$table"
+    case "$table" in
+        *-safe) units="safe mode, metres" ;;
+        *) units="the paper's units" ;;
+    esac
     start=$(date +%s)
     "$STARLING" run "$here/configs/experiments/paper-table$table.yaml" --out "$dir" \
         --threads "$threads" --resume
@@ -39,17 +45,18 @@ for table in 1 2 3; do
     echo "- table $table: $((end - start)) s this session (runs done earlier in $dir not counted)" >> "$timing"
     "$STARLING" stats "$dir" --table paper --decimals 0 > "$out/table$table.md"
     "$STARLING" stats "$dir" --table paper --decimals 0 --format latex \
-        --caption "Fitness values, table $table of Phung and Ha (2021), reproduced" > "$out/table$table.tex"
+        --caption "Fitness values, table ${table%-safe} of Phung and Ha (2021), reproduced ($units)" \
+        > "$out/table$table.tex"
     "$STARLING" stats "$dir" > "$out/table$table-statistics.md"
     echo
-    echo "== table $table ($dir) =="
+    echo "== table $table ($units, $dir) =="
     cat "$out/table$table.md"
 done
 echo "- finished: $(date -u +%Y-%m-%dT%H:%M:%SZ)" >> "$timing"
 
 if "$STARLING" report --help > /dev/null 2>&1; then
-    for table in 1 2 3; do "$STARLING" report "$out/table$table" --quiet || true; done
+    for table in $tables; do "$STARLING" report "$out/table$table" --quiet || true; done
 fi
 echo
-echo "tables: $out/table{1,2,3}.md and .tex; full statistics: $out/table*-statistics.md;"
+echo "tables: $out/table{1,2,3}{,-safe}.md and .tex; full statistics: $out/table*-statistics.md;"
 echo "timing: $timing"

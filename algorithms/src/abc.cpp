@@ -35,7 +35,8 @@ void roulette_weights(const std::vector<Fitness>& f, std::vector<double>& weight
         if (!any_infeasible) {
             weight[i] = food_quality(f[i].value);
         } else if (f[i].tier == 0) {
-            weight[i] = 0.5 + (quality_sum > 0.0 ? 0.5 * food_quality(f[i].value) / quality_sum : 0.0);
+            weight[i] =
+                0.5 + (quality_sum > 0.0 ? 0.5 * food_quality(f[i].value) / quality_sum : 0.0);
         } else {
             const double share = violation_sum > 0.0 && std::isfinite(violation_sum)
                                      ? f[i].value / violation_sum

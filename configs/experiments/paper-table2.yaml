@@ -6,6 +6,11 @@
 #   starling run configs/experiments/paper-table2.yaml --out results/paper-table2
 #   starling stats results/paper-table2 --table paper --decimals 0
 # tools/reproduce-paper.sh runs tables 1-3; docs/reproduction.md compares with the paper.
+# spso is the public code's SPSO (asynchronous update, death penalty, uniform random paths); the
+# competitors use their documented defaults for paths (Deb's feasibility rules, waypoints started
+# near the straight start-goal line; docs/algorithms.md), the choices the paper leaves open.
+# The scenarios are in the public code's units (reference mode); paper-table2-safe.yaml is the
+# same table in the safe mode's metres.
 name: paper-table2
 description: SPSO, PSO, theta-PSO, QPSO; n = 22; 500 x 200; 10 runs
 seed: 2021

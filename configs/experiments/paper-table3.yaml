@@ -6,6 +6,11 @@
 #   starling run configs/experiments/paper-table3.yaml --out results/paper-table3
 #   starling stats results/paper-table3 --table paper --decimals 0
 # tools/reproduce-paper.sh runs tables 1-3; docs/reproduction.md compares with the paper.
+# spso is the public code's SPSO (asynchronous update, death penalty, uniform random paths); the
+# competitors use their documented defaults for paths (Deb's feasibility rules, waypoints started
+# near the straight start-goal line; docs/algorithms.md), the choices the paper leaves open.
+# The scenarios are in the public code's units (reference mode); paper-table3-safe.yaml is the
+# same table in the safe mode's metres.
 name: paper-table3
 description: SPSO, GA, DE, ABC; n = 12; DE 100 x 1000, the others 500 x 200; 10 runs
 seed: 2021

@@ -33,8 +33,19 @@ Analysis analyze(const results::ResultSet& results, const AnalysisOptions& optio
             const std::vector<double> sample = results.sample(p, j);
             cell.summary = stats::summarize(sample);
             a.missing_runs += results.runs - sample.size();
-            for (std::size_t r = 0; r < results.runs; ++r)
-                if (results.present[p][j][r] && results.feasible[p][j][r]) ++cell.feasible;
+            double violation_sum = 0.0;
+            std::size_t infeasible = 0;
+            for (std::size_t r = 0; r < results.runs; ++r) {
+                if (!results.present[p][j][r]) continue;
+                if (results.feasible[p][j][r]) {
+                    ++cell.feasible;
+                } else {
+                    ++infeasible;
+                    violation_sum += results.violations[p][j][r];
+                }
+            }
+            cell.infeasible_violation = infeasible ? violation_sum / double(infeasible)
+                                                   : std::numeric_limits<double>::quiet_NaN();
             cell.success_rate = sample.empty() ? std::numeric_limits<double>::quiet_NaN()
                                                : double(cell.feasible) / double(sample.size());
             means[p][j] = cell.summary.mean;

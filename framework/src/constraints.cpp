@@ -25,16 +25,16 @@ Fitness judge(ConstrainedCost evaluated, const ConstraintHandling& handling) {
     f.violation = std::max(0.0, sane(evaluated.violation));
     const bool feasible = f.violation == 0.0;
     switch (handling.rule) {
-    case ConstraintRule::deb:
-        f.tier = feasible ? 0 : 1;
-        f.value = feasible ? f.cost : f.violation;
-        break;
-    case ConstraintRule::death:
-        f.value = feasible ? f.cost : infinity;
-        break;
-    case ConstraintRule::penalty:
-        f.value = feasible ? f.cost : sane(f.cost + handling.penalty_weight * f.violation);
-        break;
+        case ConstraintRule::deb:
+            f.tier = feasible ? 0 : 1;
+            f.value = feasible ? f.cost : f.violation;
+            break;
+        case ConstraintRule::death:
+            f.value = feasible ? f.cost : infinity;
+            break;
+        case ConstraintRule::penalty:
+            f.value = feasible ? f.cost : sane(f.cost + handling.penalty_weight * f.violation);
+            break;
     }
     return f;
 }
@@ -47,9 +47,12 @@ double scalar_fitness(const Fitness& fitness, const ConstraintHandling& handling
 
 std::string_view to_string(ConstraintRule rule) {
     switch (rule) {
-    case ConstraintRule::deb: return "deb";
-    case ConstraintRule::death: return "death";
-    case ConstraintRule::penalty: return "penalty";
+        case ConstraintRule::deb:
+            return "deb";
+        case ConstraintRule::death:
+            return "death";
+        case ConstraintRule::penalty:
+            return "penalty";
     }
     return "deb";
 }
@@ -58,8 +61,8 @@ ConstraintRule parse_constraint_rule(std::string_view name) {
     if (name == "deb") return ConstraintRule::deb;
     if (name == "death") return ConstraintRule::death;
     if (name == "penalty") return ConstraintRule::penalty;
-    throw Error(fmt::format("unknown constraint rule '{}': expected one of deb, death, penalty",
-                            name));
+    throw Error(
+        fmt::format("unknown constraint rule '{}': expected one of deb, death, penalty", name));
 }
 
 }  // namespace starling

@@ -222,11 +222,11 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
                             const Registry& registry) {
     const ConfigLocation top{file.string(), ""};
     require_map(root, top);
-    check_keys(root,
-               {"name", "description", "seed", "runs", "termination", "problems", "algorithms",
-                "plugins", "trace_every", "statistics", "constraints", "penalty_weight",
-                "initialization"},
-               top);
+    check_keys(
+        root,
+        {"name", "description", "seed", "runs", "termination", "problems", "algorithms", "plugins",
+         "trace_every", "statistics", "constraints", "penalty_weight", "initialization"},
+        top);
     Experiment e;
     e.file = file;
     e.name = root["name"] ? scalar(root["name"], top.child("name")) : file.stem().string();

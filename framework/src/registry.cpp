@@ -50,9 +50,10 @@ void Registry::add(AlgorithmEntry entry) {
     // Every algorithm, a plugin's too, gets the settings the Run applies (run_settings.hpp).
     for (const ParameterSpec& spec : run_parameters(entry.run_defaults)) {
         if (entry.info.find(spec.name))
-            throw Error(fmt::format("algorithm '{}' (from {}) declares a parameter '{}', a name "
-                                    "reserved for the run's own settings",
-                                    entry.info.name, origin_, spec.name));
+            throw Error(
+                fmt::format("algorithm '{}' (from {}) declares a parameter '{}', a name "
+                            "reserved for the run's own settings",
+                            entry.info.name, origin_, spec.name));
         entry.info.parameters.push_back(spec);
     }
     add_entry(algorithms_, std::move(entry), "algorithm", origin_);

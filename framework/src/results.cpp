@@ -123,10 +123,10 @@ std::string csv_from_records(std::vector<json> records) {
             for (const auto& [name, value] : r["terms"].items())
                 term_names.insert(name);
 
-    static const char* columns[] = {"index",       "problem",     "algorithm",  "algorithm_name",
-                                    "encoding",    "run",         "seed",       "best_fitness",
-                                    "feasible",    "violation",   "evaluations", "iterations", "stop_reason",
-                                    "wall_seconds"};
+    static const char* columns[] = {"index",       "problem",     "algorithm",   "algorithm_name",
+                                    "encoding",    "run",         "seed",        "best_fitness",
+                                    "feasible",    "violation",   "evaluations", "iterations",
+                                    "stop_reason", "wall_seconds"};
     std::string out;
     for (std::size_t i = 0; i < std::size(columns); ++i) {
         if (i) out += ',';
@@ -388,6 +388,7 @@ ResultSet read_results(const std::filesystem::path& directory, const ReadOptions
     };
     set.values = shape(0.0);
     set.feasible = shape(char(0));
+    set.violations = shape(0.0);
     set.present = shape(char(0));
 
     std::map<std::string, std::size_t> problem_index, algorithm_index;
@@ -425,6 +426,9 @@ ResultSet read_results(const std::filesystem::path& directory, const ReadOptions
         present = 1;
         set.values[p->second][a->second][run] = value;
         set.feasible[p->second][a->second][run] = r.value("feasible", false) ? 1 : 0;
+        if (const auto v = r.find("violation"); v != r.end())
+            set.violations[p->second][a->second][run] =
+                v->is_number() ? v->get<double>() : std::numeric_limits<double>::infinity();
         ++set.records;
     }
     return set;

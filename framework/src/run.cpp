@@ -78,7 +78,8 @@ void Run::initialize(MatrixOut G) {
             genotype_bounds_.clamp(g);
         } else {
             for (Eigen::Index d = 0; d < G.rows(); ++d)
-                g[std::size_t(d)] = random_.uniform(genotype_bounds_.lower[d], genotype_bounds_.upper[d]);
+                g[std::size_t(d)] =
+                    random_.uniform(genotype_bounds_.lower[d], genotype_bounds_.upper[d]);
         }
     }
 }
@@ -106,7 +107,8 @@ void Run::evaluate_columns(const MatrixView& G, std::span<Fitness> f) {
         problem_->evaluate_batch(decoded, costs);
         for (std::size_t j = 0; j < count; ++j) {
             f[j] = judge({costs[j], 0.0}, handling);
-            if (handling.rule != ConstraintRule::death && !(costs[j] < std::numeric_limits<double>::infinity()))
+            if (handling.rule != ConstraintRule::death &&
+                !(costs[j] < std::numeric_limits<double>::infinity()))
                 fell_back_to_cost_ = true;
         }
     }

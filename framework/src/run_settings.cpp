@@ -27,8 +27,8 @@ RunSettings run_settings(const ParameterSet& p) {
     if (p.has("constraints")) s.constraints.rule = parse_constraint_rule(p.text("constraints"));
     if (p.has("penalty_weight")) s.constraints.penalty_weight = p.real("penalty_weight");
     if (p.has("initialization"))
-        s.initialization =
-            p.text("initialization") == "problem" ? Initialization::problem : Initialization::uniform;
+        s.initialization = p.text("initialization") == "problem" ? Initialization::problem
+                                                                 : Initialization::uniform;
     return s;
 }
 

@@ -187,9 +187,17 @@ std::string paper_table(const Analysis& a, const TableOptions& options) {
         for (std::size_t j = 0; j < k; ++j) {
             const CellAnalysis& cell = a.cells[p][j];
             std::string mean = format_number(cell.summary.mean, options.decimals);
+            std::string std = format_number(cell.summary.std, options.decimals);
+            if (!std::isnan(cell.infeasible_violation) && std::isinf(cell.summary.mean)) {
+                // Not a bare inf: how many runs failed and how far from feasible they ended.
+                mean = fmt::format("inf ({}/{} infeasible)", cell.summary.n - cell.feasible,
+                                   cell.summary.n);
+                if (cell.infeasible_violation > 0.0)
+                    std = fmt::format("violation {}", format_number(cell.infeasible_violation, 1));
+            }
             if (f != TableFormat::csv && any && cell.summary.mean == best) mean = bold(mean, f);
             cells.push_back(mean);
-            cells.push_back(format_number(cell.summary.std, options.decimals));
+            cells.push_back(std);
             const stats::TestResult& test = options.wilcoxon_verdicts ? cell.wilcoxon : cell.t_test;
             cells.push_back(j == a.reference ? "NA" : verdict(test, f));
         }
@@ -202,14 +210,15 @@ std::string paper_table(const Analysis& a, const TableOptions& options) {
 std::string summary_table(const Analysis& a, const TableOptions& options) {
     const TableFormat f = options.format;
     std::string out;
-    const std::vector<std::string> head{"problem", "algorithm", "runs", "mean",    "std",
-                                        "median",  "min",       "max",  "feasible"};
+    const std::vector<std::string> head{
+        "problem", "algorithm", "runs", "mean",     "std",
+        "median",  "min",       "max",  "feasible", "violation of the infeasible"};
     if (f == TableFormat::latex) {
-        out += latex_begin(options, "llrrrrrrr") + row(head, f) + "\\midrule\n";
+        out += latex_begin(options, "llrrrrrrrr") + row(head, f) + "\\midrule\n";
     } else {
         out += row(head, f);
         if (f == TableFormat::markdown)
-            out += markdown_rule({'l', 'l', 'r', 'r', 'r', 'r', 'r', 'r', 'r'});
+            out += markdown_rule({'l', 'l', 'r', 'r', 'r', 'r', 'r', 'r', 'r', 'r'});
     }
     for (std::size_t p = 0; p < a.problems.size(); ++p)
         for (std::size_t j = 0; j < a.algorithms.size(); ++j) {
@@ -224,7 +233,10 @@ std::string summary_table(const Analysis& a, const TableOptions& options) {
                      format_number(c.summary.max, options.decimals),
                      std::isnan(c.success_rate)
                          ? std::string("n/a")
-                         : fmt::format("{:.0f}{}", 100.0 * c.success_rate, percent)},
+                         : fmt::format("{:.0f}{}", 100.0 * c.success_rate, percent),
+                     std::isnan(c.infeasible_violation)
+                         ? std::string()
+                         : format_number(c.infeasible_violation, options.decimals)},
                     f);
         }
     if (f == TableFormat::latex) out += latex_end();

@@ -5,6 +5,7 @@ starling_add_test(NAME algorithms_tests
     test_convergence.cpp
     test_run_contract.cpp
     test_infinite_costs.cpp
+    test_constraint_rules.cpp
     test_ga_operators.cpp
     test_schedules.cpp
     test_registration.cpp

@@ -17,11 +17,8 @@ struct Named {
 
 TEST_CASE("an infinite-everywhere problem ends cleanly under every termination",
           "[algorithms][infinite]") {
-    const std::string name =
-        GENERATE(as<std::string>{}, "pso", "qpso", "ga", "de", "abc", "cmaes", "lshade");
-    const Overrides small = name == "cmaes" || name == "lshade"
-                                ? Overrides{}
-                                : Overrides{{"population", std::int64_t(20)}};
+    const std::string name = GENERATE(from_range(registered_algorithms()));
+    const Overrides small = small_population(name, 20);
     const AnyOptimizer optimizer = make_algorithm(name, small);
     const AnyProblem problem = InfiniteEverywhere(5);
     INFO(name);
@@ -63,11 +60,8 @@ TEST_CASE("a feasible region found late is still exploited", "[algorithms][infin
             return s;
         }
     };
-    const std::string name =
-        GENERATE(as<std::string>{}, "pso", "qpso", "ga", "de", "abc", "cmaes", "lshade");
-    const Overrides small = name == "cmaes" || name == "lshade"
-                                ? Overrides{}
-                                : Overrides{{"population", std::int64_t(20)}};
+    const std::string name = GENERATE(from_range(registered_algorithms()));
+    const Overrides small = small_population(name, 20);
     INFO(name);
     const RunResult r = run_checked(Corner{}, make_algorithm(name, small), evaluations(20000), 4);
     CHECK(r.best_fitness < 1e-2);
@@ -147,12 +141,9 @@ TEST_CASE("a problem without variables is refused or solved, never a crash",
         const Bounds& bounds() const { return box; }
         double evaluate(std::span<const double>) const { return 1.0; }
     };
-    const std::string name =
-        GENERATE(as<std::string>{}, "pso", "qpso", "ga", "de", "abc", "cmaes", "lshade");
+    const std::string name = GENERATE(from_range(registered_algorithms()));
     INFO(name);
-    const Overrides small = name == "cmaes" || name == "lshade"
-                                ? Overrides{}
-                                : Overrides{{"population", std::int64_t(10)}};
+    const Overrides small = small_population(name, 10);
     try {
         const RunResult r = run_checked(Empty{}, make_algorithm(name, small), evaluations(50), 1);
         CHECK(r.evaluations <= 50);

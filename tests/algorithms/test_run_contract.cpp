@@ -17,21 +17,25 @@ struct Named {
     Overrides parameters;
 };
 
+// Every registered algorithm with a small population, and the variants whose code paths differ.
+std::vector<Named> contract_cases() {
+    std::vector<Named> cases;
+    for (const std::string& name : registered_algorithms())
+        cases.push_back({name, small_population(name, 30)});
+    cases.push_back(
+        {"pso", {{"population", std::int64_t(30)}, {"update", std::string("synchronous")}}});
+    cases.push_back({"ga", {{"population", std::int64_t(31)}, {"elites", std::int64_t(3)}}});
+    cases.push_back({"ga",
+                     {{"population", std::int64_t(30)},
+                      {"crossover", std::string("blend")},
+                      {"mutation", std::string("gaussian")}}});
+    cases.push_back({"abc", {{"population", std::int64_t(15)}, {"limit", std::int64_t(5)}}});
+    cases.push_back({"cmaes", {{"restarts", std::string("ipop")}}});
+    return cases;
+}
+
 Named any_algorithm() {
-    return GENERATE(
-        Named{"pso", {{"population", std::int64_t(30)}}},
-        Named{"pso", {{"population", std::int64_t(30)}, {"update", std::string("asynchronous")}}},
-        Named{"spso", {{"population", std::int64_t(30)}}},
-        Named{"qpso", {{"population", std::int64_t(30)}}},
-        Named{"ga", {{"population", std::int64_t(31)}, {"elites", std::int64_t(3)}}},
-        Named{"ga",
-              {{"population", std::int64_t(30)},
-               {"crossover", std::string("blend")},
-               {"mutation", std::string("gaussian")}}},
-        Named{"de", {{"population", std::int64_t(30)}}},
-        Named{"abc", {{"population", std::int64_t(15)}, {"limit", std::int64_t(5)}}},
-        Named{"cmaes", {}}, Named{"cmaes", {{"restarts", std::string("ipop")}}},
-        Named{"lshade", {}});
+    return GENERATE(from_range(contract_cases()));
 }
 
 }  // namespace

@@ -104,7 +104,7 @@ TEST_CASE("the results directory holds what docs/results-format.md says", "[expe
 
     const std::string csv = read_text(dir / "runs.csv");
     CHECK(csv.rfind("index,problem,algorithm,algorithm_name,encoding,run,seed,best_fitness,"
-                    "feasible,evaluations,iterations,stop_reason,wall_seconds,term_first,"
+                    "feasible,violation,evaluations,iterations,stop_reason,wall_seconds,term_first,"
                     "term_squares\n",
                     0) == 0);
     CHECK(count_lines(csv) == 19);

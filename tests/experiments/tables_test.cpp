@@ -60,6 +60,7 @@ void write_results(const std::filesystem::path& dir, const std::vector<std::size
                             {"run", r},
                             {"best_fitness", std::isfinite(f) ? json(f) : json(nullptr)},
                             {"feasible", std::isfinite(f)},
+                            {"violation", std::isfinite(f) ? 0.0 : 7.5},
                             {"terms", {{"F1", std::isfinite(f) ? json(2 * f) : json(nullptr)}}}};
                 lines += record.dump() + "\n";
             }
@@ -88,7 +89,8 @@ TEST_CASE("the paper's table: Mean | Std | t-test per algorithm, the best mean i
     CHECK_THAT(
         md, Catch::Contains("| s1 | **12.0** | 1.6 | NA | 22.0 | 1.6 | D+ | 12.1 | 1.7 | N |\n"));
     CHECK_THAT(
-        md, Catch::Contains("| s2 | 54.0 | 3.2 | NA | **42.0** | 1.6 | D- | inf | n/a | NA |\n"));
+        md, Catch::Contains("| s2 | 54.0 | 3.2 | NA | **42.0** | 1.6 | D- | inf (1/5 infeasible) | violation "
+                "7.5 | NA |\n"));
 
     TableOptions latex = markdown;
     latex.format = TableFormat::latex;
@@ -100,7 +102,8 @@ TEST_CASE("the paper's table: Mean | Std | t-test per algorithm, the best mean i
           "\\multicolumn{3}{c}{spso}", "\\cmidrule(lr){2-4}\\cmidrule(lr){5-7}\\cmidrule(lr){8-10}",
           "& Mean & Std & $t$-test", "\\caption{Fitness, n = 12}", "\\label{tab:fitness1}",
           "s1 & \\textbf{12.0} & 1.6 & NA & 22.0 & 1.6 & $D+$ & 12.1 & 1.7 & $N$ \\\\\n",
-          "s2 & 54.0 & 3.2 & NA & \\textbf{42.0} & 1.6 & $D-$ & inf & n/a & NA \\\\\n"})
+          "s2 & 54.0 & 3.2 & NA & \\textbf{42.0} & 1.6 & $D-$ & inf (1/5 infeasible) & "
+          "violation 7.5 & NA \\\\\n"})
         CHECK_THAT(tex, Catch::Contains(part));
 
     // The Wilcoxon verdicts instead: five runs can never reach 0.05 (exact p >= 0.0625), and the
@@ -110,7 +113,8 @@ TEST_CASE("the paper's table: Mean | Std | t-test per algorithm, the best mean i
     CHECK_THAT(
         paper_table(a, wilcoxon),
         Catch::Contains("spso Wilcoxon |") &&
-            Catch::Contains("| s2 | 54.0 | 3.2 | NA | **42.0** | 1.6 | N | inf | n/a | N |"));
+            Catch::Contains("| s2 | 54.0 | 3.2 | NA | **42.0** | 1.6 | N | inf (1/5 infeasible) | "
+                            "violation 7.5 | N |"));
 
     // Another reference changes every verdict column.
     AnalysisOptions by_pso;

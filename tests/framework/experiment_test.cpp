@@ -121,3 +121,38 @@ TEST_CASE("a missing or malformed file is reported with its name", "[experiment]
     CHECK_THROWS_WITH(load_experiment("/nonexistent/exp.yaml", test_registry()),
                       Catch::Contains("/nonexistent/exp.yaml") && Catch::Contains("not found"));
 }
+
+TEST_CASE("the constraint rule and initialization are set per experiment or per algorithm",
+          "[experiment][constraints]") {
+    const auto e = parse(R"(
+constraints: penalty
+penalty_weight: 25
+problems: [box]
+algorithms:
+  - {name: idle, label: inherits}
+  - {name: idle, label: own, constraints: death, initialization: uniform}
+)");
+    const RunSettings inherits = run_settings(e.algorithms[0].parameters);
+    CHECK(inherits.constraints.rule == ConstraintRule::penalty);
+    CHECK(inherits.constraints.penalty_weight == 25.0);
+    CHECK(inherits.initialization == Initialization::problem);  // the registry's default
+    const RunSettings own = run_settings(e.algorithms[1].parameters);
+    CHECK(own.constraints.rule == ConstraintRule::death);
+    CHECK(own.initialization == Initialization::uniform);
+
+    const auto defaults = parse("problems: [box]\nalgorithms: [idle]\n");
+    CHECK(run_settings(defaults.algorithms[0].parameters).constraints.rule == ConstraintRule::deb);
+}
+
+TEST_CASE("a bad constraint rule or penalty weight names the file and key",
+          "[experiment][constraints]") {
+    CHECK_THAT(error_of("constraints: soft\nproblems: [box]\nalgorithms: [idle]\n"),
+               Catch::Contains("exp.yaml") && Catch::Contains("constraints") &&
+                   Catch::Contains("unknown value 'soft'"));
+    CHECK_THAT(error_of("problems: [box]\nalgorithms: [{name: idle, penalty_weight: -2}]\n"),
+               Catch::Contains("exp.yaml") && Catch::Contains("algorithms[0].penalty_weight") &&
+                   Catch::Contains("out of range"));
+    CHECK_THAT(error_of("penalty_weight: .nan\nproblems: [box]\nalgorithms: [idle]\n"),
+               Catch::Contains("exp.yaml") && Catch::Contains("key 'penalty_weight'") &&
+                   Catch::Contains("cannot read '.nan'"));
+}

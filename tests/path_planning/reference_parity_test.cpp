@@ -94,3 +94,40 @@ TEST_CASE("reference mode reproduces the public code on all 300 reference paths"
     CHECK(infinite == 164);  // as the README counts
     WARN("reference parity: largest relative difference on finite values " << worst);
 }
+
+TEST_CASE("reference mode's violation is positive exactly on the public code's infinite rows") {
+    const auto dem = testing::require_shared_file("data/ChrismasTerrain.tif");
+    const auto csv = testing::require_shared_file("data/reference/spso_reference_costs_dev.csv");
+    if (dem.empty() || csv.empty()) return;
+
+    Registry registry;
+    encodings::register_components(registry);
+    const AnyProblem problem =
+        make_uav_path_problem(testing::source_path("configs/scenarios/christmas-ref.yaml"));
+    const auto& uav = *problem.extract<UavPathProblem>();
+    const AnyEncoding encoding = make_encoding(registry, "spherical-chain", problem);
+    const testing::CsvTable table = testing::read_csv(csv);
+    Vector decision(Eigen::Index(problem.dimension()));
+    std::size_t infeasible = 0;
+    for (std::size_t row = 0; row < table.rows.size(); ++row) {
+        INFO("reference row " << table.number(row, "id"));
+        const Vector g = genotype_of(table, row);
+        encoding.decode(as_span(g), as_span(decision));
+        const double cost = table.number(row, "cost");
+        const ConstrainedCost c = uav.evaluate_constrained(as_span(decision));
+        REQUIRE(std::isfinite(c.cost));  // finite even for a collision: the penalty adds to it
+        if (std::isfinite(cost)) {
+            CHECK(c.violation == 0.0);
+            CHECK(c.cost == uav.evaluate(as_span(decision)));  // bit for bit on feasible paths
+        } else {
+            ++infeasible;
+            CHECK(c.violation > 0.0);
+            // Each colliding segment-threat pair counts the band's edge value, 10 px, in J2.
+            CHECK(c.cost > 5.0 * table.number(row, "J1"));
+        }
+        // The death penalty of the violation is the public code's cost.
+        const Fitness death = judge(c, ConstraintHandling{ConstraintRule::death});
+        CHECK((std::isfinite(cost) ? death.value == c.cost : std::isinf(death.value)));
+    }
+    CHECK(infeasible == 164);
+}

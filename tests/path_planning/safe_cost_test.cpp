@@ -212,3 +212,59 @@ TEST_CASE("the fast ground-clearance check agrees with sampling every point",
     CHECK(feasible > 20);
     CHECK(infeasible > 20);
 }
+
+TEST_CASE("safe mode measures how far a path is from feasible", "[safe][constraints]") {
+    // One waypoint at (500, 500): the path is the straight line from (100, 500) to (900, 500).
+    SECTION("a threat the line passes through: the depth into its collision zone") {
+        auto m = test_model(3);
+        m->threats = {{500.0, 530.0, 50.0, std::nullopt}};  // collision zone R + D = 51
+        const UavPathProblem problem(m);
+        const std::vector<double> x{500.0, 500.0, 150.0};
+        const ConstrainedCost c = problem.evaluate_constrained(x);
+        // Both segments end at (500, 500), 30 m from the centre: 21 m deep, twice.
+        CHECK(c.violation == Approx(2 * 21.0));
+        CHECK(std::isfinite(c.cost));
+        CHECK(std::isinf(problem.evaluate(x)));
+        // Moving the threat away shrinks the violation: "less infeasible" is closer to flyable.
+        m->threats = {{500.0, 545.0, 50.0, std::nullopt}};
+        CHECK(UavPathProblem(m).evaluate_constrained(x).violation == Approx(2 * 6.0));
+    }
+    SECTION("a waypoint above the band: its height beyond h_max") {
+        const UavPathProblem problem(test_model(3));
+        const ConstrainedCost c = problem.evaluate_constrained(std::vector<double>{500, 500, 230});
+        CHECK(c.violation == Approx(30.0));
+        CHECK(c.cost > 0.0);
+    }
+    SECTION("a segment into a ridge: the worst shortfall below the ground clearance") {
+        // The ridge is 400 m high; the waypoints fly 150 m above flat ground, so the segments
+        // cross it 250 m too low, plus the 1 m clearance.
+        const UavPathProblem problem(test_model(3, 400.0));
+        const ConstrainedCost c = problem.evaluate_constrained(std::vector<double>{300, 500, 150});
+        CHECK(c.violation == Approx(251.0).margin(1e-6));
+    }
+    SECTION("a feasible path: no violation and the cost of evaluate()") {
+        const UavPathProblem problem(test_model(3));
+        const std::vector<double> x{500.0, 500.0, 150.0};
+        const ConstrainedCost c = problem.evaluate_constrained(x);
+        CHECK(c.violation == 0.0);
+        CHECK(c.cost == problem.evaluate(x));
+    }
+}
+
+TEST_CASE("the problem's initial paths lie near the straight line, inside the band",
+          "[constraints][initialization]") {
+    const UavPathProblem problem(test_model(12), 0.05);  // 5 % of 800 m: 40 m
+    Random rng(11);
+    std::vector<double> x(3 * 10);
+    for (int trial = 0; trial < 20; ++trial) {
+        problem.sample_initial(x, rng);
+        for (std::size_t k = 0; k < 10; ++k) {
+            const double along = 100.0 + 800.0 * double(k + 1) / 11.0;
+            CHECK(std::abs(x[3 * k] - along) <= 40.0);
+            CHECK(std::abs(x[3 * k + 1] - 500.0) <= 40.0);
+            CHECK(x[3 * k + 2] >= 100.0);
+            CHECK(x[3 * k + 2] <= 200.0);
+        }
+    }
+    CHECK_THROWS_WITH(UavPathProblem(test_model(3), -1.0), Catch::Contains("corridor"));
+}

@@ -25,11 +25,11 @@ class GreyWolf {
         const auto& box = run.bounds();
         auto& rng = run.random();
 
+        // The run's initial distribution and its constraint rule: Fitness values compare with <
+        // under deb, death or penalty alike (docs/algorithms.md).
         starling::Matrix X(D, M);
-        for (Eigen::Index i = 0; i < M; ++i)
-            for (Eigen::Index d = 0; d < D; ++d)
-                X(d, i) = rng.uniform(box.lower[d], box.upper[d]);
-        std::vector<double> f(wolves_);
+        run.initialize(X);
+        std::vector<starling::Fitness> f(wolves_);
         run.evaluate(X, f);
         run.end_initialization();
 
@@ -40,7 +40,7 @@ class GreyWolf {
                          : (t.evaluations ? double(*t.evaluations) / double(wolves_) : 500.0);
 
         starling::Matrix leaders(D, 3);
-        std::vector<double> leader_f(3, std::numeric_limits<double>::infinity());
+        std::vector<starling::Fitness> leader_f(3, starling::Run::worst());
         std::vector<std::size_t> order(wolves_);
         while (!run.should_stop()) {
             // Update the leaders from the current pack and the previous leaders.

@@ -15,7 +15,10 @@ struct CellAnalysis {
     stats::Summary summary;
     std::size_t feasible = 0;   // runs whose best solution is feasible
     double success_rate = 0.0;  // feasible / runs present (NaN when none)
-    stats::TestResult t_test;   // against the reference, paired by run index
+    // The mean constraint violation of the infeasible runs' best solutions (NaN when every run
+    // present is feasible): how far from flyable the failures ended.
+    double infeasible_violation = 0.0;
+    stats::TestResult t_test;  // against the reference, paired by run index
     stats::TestResult wilcoxon;
 };
 

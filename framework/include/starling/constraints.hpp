@@ -55,9 +55,7 @@ struct Fitness {
     // compute a cost, all tie and carry no ranking information.)
     bool informative() const { return value < std::numeric_limits<double>::infinity(); }
     // What a report shows as the fitness: the cost of a feasible solution, +inf otherwise.
-    double reported() const {
-        return feasible() ? cost : std::numeric_limits<double>::infinity();
-    }
+    double reported() const { return feasible() ? cost : std::numeric_limits<double>::infinity(); }
 
     friend bool operator<(const Fitness& a, const Fitness& b) {
         return a.tier < b.tier || (a.tier == b.tier && a.value < b.value);

@@ -72,8 +72,8 @@ concept HasConstrainedEvaluate = requires(const P& p, std::span<const double> x)
     { p.evaluate_constrained(x) } -> std::convertible_to<ConstrainedCost>;
 };
 template <class P>
-concept HasConstrainedBatch =
-    requires(const P& p, const MatrixView& X, std::span<ConstrainedCost> out) {
+concept HasConstrainedBatch = requires(const P& p, const MatrixView& X,
+                                       std::span<ConstrainedCost> out) {
     p.evaluate_constrained_batch(X, out);
 };
 template <class P>
@@ -209,11 +209,14 @@ class AnyProblem {
                 return e;
             } else if constexpr (HasConstrainedEvaluate<P>) {
                 const ConstrainedCost c = value.evaluate_constrained(x);
-                const bool feasible = c.violation == 0.0 && sanitize_fitness(c.cost) <
-                                                                std::numeric_limits<double>::infinity();
-                return Evaluation{feasible ? sanitize_fitness(c.cost)
-                                           : std::numeric_limits<double>::infinity(),
-                                  feasible, {}, c.violation};
+                const bool feasible =
+                    c.violation == 0.0 &&
+                    sanitize_fitness(c.cost) < std::numeric_limits<double>::infinity();
+                return Evaluation{
+                    feasible ? sanitize_fitness(c.cost) : std::numeric_limits<double>::infinity(),
+                    feasible,
+                    {},
+                    c.violation};
             } else {
                 double f = sanitize_fitness(value.evaluate(x));
                 return Evaluation{f, f < std::numeric_limits<double>::infinity(), {}};

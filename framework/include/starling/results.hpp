@@ -99,6 +99,9 @@ struct ResultSet {
     // from present[p][a][r].
     std::vector<std::vector<std::vector<double>>> values;
     std::vector<std::vector<std::vector<char>>> feasible;
+    // The best solution's constraint violation per run (0 for feasible runs and for records
+    // written before violations were recorded).
+    std::vector<std::vector<std::vector<double>>> violations;
     std::vector<std::vector<std::vector<char>>> present;
     std::size_t records = 0;
     bool torn_tail = false;

@@ -187,12 +187,17 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
     if (vm.count("help") || !vm.count("scenario")) {
         std::cout << "Plans one UAV path on a scenario and prints its cost terms, feasibility and\n"
                      "waypoints. Default: spso (PSO with the spherical-chain encoding) at the\n"
-                     "paper's settings, 500 particles and 200 iterations.\n"
+                     "paper's settings, 500 particles and 200 iterations, as the public code\n"
+                     "runs it (death penalty, uniform random paths). Every algorithm takes\n"
+                     "--set constraints=deb|death|penalty, penalty_weight=W and\n"
+                     "initialization=uniform|problem (docs/algorithms.md).\n"
                      "Exit status: 0 when the path found is feasible, 3 when it is not.\n"
                      "Scenario format: docs/scenarios.md; cost model: docs/cost-model.md.\n\n"
                   << options
                   << "\nexamples:\n  starling plan configs/scenarios/christmas-ref.yaml "
-                     "--set update=asynchronous --out plan-out\n"
+                     "--set update=synchronous --out plan-out\n"
+                     "  starling plan configs/scenarios/christmas-ref.yaml --algorithm pso "
+                     "--set constraints=death\n"
                      "  starling plan configs/scenarios/christmas-geo.yaml --takeoff 30 --finish "
                      "land \\\n      --export mission.waypoints --export mission.plan --export "
                      "mission.kml\n";
@@ -267,6 +272,7 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
         {"result",
          {{"fitness", number_or_null(result.best_fitness)},
           {"feasible", result.evaluation.feasible},
+          {"violation", number_or_null(result.evaluation.violation)},
           {"terms", terms},
           {"evaluations", result.evaluations},
           {"iterations", result.iterations},
@@ -279,10 +285,13 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
     };
 
     const std::string unit = model ? model->xy_unit() : "";
+    const std::string verdict =
+        result.evaluation.feasible
+            ? std::string("feasible")
+            : fmt::format("INFEASIBLE, violation {:.6g}", result.evaluation.violation);
     fmt::print("{}: {} with {}, seed {}: cost {:.6f} ({}) after {} evaluations in {:.3f} s\n",
                model ? model->scenario_name : scenario, algorithm_name, encoding_name, seed,
-               result.best_fitness, result.evaluation.feasible ? "feasible" : "INFEASIBLE",
-               result.evaluations, result.wall_seconds);
+               result.best_fitness, verdict, result.evaluations, result.wall_seconds);
     if (!vm.count("quiet")) {
         if (model)
             fmt::print("  mode {}, {} nodes, x and y in {}, heights in m\n", to_string(model->mode),

@@ -188,8 +188,8 @@ double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdo
     double altitude_cost = 0.0, below_ground = 0.0;
     if (!load_path(x, altitude_cost, below_ground)) {
         if (breakdown)
-            *breakdown = {{infinity, infinity, infinity, infinity}, infinity, false, infinity,
-                          infinity};
+            *breakdown = {
+                {infinity, infinity, infinity, infinity}, infinity, false, infinity, infinity};
         return infinity;
     }
     const double finite_altitude = altitude_cost;

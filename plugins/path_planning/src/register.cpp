@@ -37,9 +37,8 @@ void register_components(Registry& registry) {
         [](const ParameterSet& p, const ProblemContext& context) {
             std::filesystem::path file = p.text("scenario");
             if (file.is_relative()) file = context.base_directory / file;
-            return AnyProblem(
-                make_uav_path_problem(file, mode_parameter(p), std::size_t(p.integer("nodes")),
-                                      p.real("corridor")));
+            return AnyProblem(make_uav_path_problem(
+                file, mode_parameter(p), std::size_t(p.integer("nodes")), p.real("corridor")));
         },
         // The label is part of every run's seed, so it depends on the parameters alone: the
         // scenario's stem, plus -n<nodes> when a number of nodes is given.

@@ -206,14 +206,14 @@ double SafeCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) c
     py_[0] = m.start[1];
     pz_[0] = start_altitude_;
     agl_[0] = m.start[2];
-    double altitude_cost = 0.0;   // eq. 3 summed, whether or not in the band
-    double out_of_band = 0.0;     // metres outside [max(h_min, clearance), h_max], summed
+    double altitude_cost = 0.0;  // eq. 3 summed, whether or not in the band
+    double out_of_band = 0.0;    // metres outside [max(h_min, clearance), h_max], summed
     for (std::size_t k = 0, i = 0; k < waypoints; ++k, i += 3) {
         const double X = x[i], Y = x[i + 1], h = x[i + 2];
         if (!terrain_->inside_map(X, Y) || !std::isfinite(h)) {
             if (breakdown)
-                *breakdown = {{infinity, infinity, infinity, infinity}, infinity, false, infinity,
-                              infinity};
+                *breakdown = {
+                    {infinity, infinity, infinity, infinity}, infinity, false, infinity, infinity};
             return infinity;
         }
         px_[k + 1] = X;
@@ -259,10 +259,7 @@ double SafeCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) c
         const std::array<double, 4> terms{
             length, tally.collisions ? infinity : tally.band,
             out_of_band > 0.0 || below_clearance > 0.0 ? infinity : altitude_cost, smoothness};
-        *breakdown = {terms,
-                      total,
-                      feasible,
-                      tally.depth + out_of_band + below_clearance,
+        *breakdown = {terms, total, feasible, tally.depth + out_of_band + below_clearance,
                       feasible ? total
                                : weighted(tally.band + double(tally.collisions) * m.danger_distance,
                                           altitude_cost)};

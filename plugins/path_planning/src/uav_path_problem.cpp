@@ -29,7 +29,8 @@ std::vector<std::size_t> sample_indices(std::size_t count, std::size_t limit) {
 UavPathProblem::UavPathProblem(std::shared_ptr<const PathModel> model, double corridor)
     : model_(std::move(model)), corridor_(corridor) {
     if (!(corridor_ >= 0.0) || !std::isfinite(corridor_))
-        throw Error(fmt::format("uav-path: corridor must be a finite number >= 0, got {}", corridor_));
+        throw Error(
+            fmt::format("uav-path: corridor must be a finite number >= 0, got {}", corridor_));
     const PathModel& m = *model_;
     const auto d = Eigen::Index(3 * m.points());
     Vector lo(d), hi(d);

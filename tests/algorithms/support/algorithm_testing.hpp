@@ -7,6 +7,7 @@
 #include "starling/registry.hpp"
 #include "starling/solve.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -97,10 +98,60 @@ struct ToyPath {
     }
 };
 
+// A throw-away optimizer registered next to the built-in ones, as a plugin's would be: the
+// contract tests iterate over the registry, so they cover it (and any algorithm added later)
+// without a list to edit. A (1+lambda) local search around the best point, with a step that
+// shrinks on failure (fresh samples while nothing ranks), written against the Fitness interface.
+struct ThrowAwayLocalSearch {
+    std::size_t offspring = 10;
+    std::string name() const { return "throw-away-local-search"; }
+    void optimize(Run& run) const {
+        const auto D = Eigen::Index(run.dimension());
+        const auto L = Eigen::Index(offspring);
+        const Bounds& box = run.bounds();
+        Matrix G(D, L);
+        run.initialize(G);
+        std::vector<Fitness> f(offspring, Run::worst());
+        run.evaluate(G, f);
+        run.end_initialization();
+        auto best = Eigen::Index(std::min_element(f.begin(), f.end()) - f.begin());
+        Vector centre = G.col(best);
+        Fitness centre_f = f[std::size_t(best)];
+        double step = 0.25;
+        while (!run.should_stop()) {
+            if (!centre_f.informative()) {
+                run.initialize(G);  // nothing to follow yet: sample afresh
+            } else {
+                for (Eigen::Index j = 0; j < L; ++j)
+                    for (Eigen::Index d = 0; d < D; ++d)
+                        G(d, j) = std::clamp(
+                            centre[d] + step * box.width(std::size_t(d)) * run.random().normal(),
+                            box.lower[d], box.upper[d]);
+            }
+            const std::size_t evaluated = run.evaluate(G, f);
+            best = Eigen::Index(std::min_element(f.begin(), f.begin() + Eigen::Index(evaluated)) -
+                                f.begin());
+            if (evaluated > 0 && f[std::size_t(best)] < centre_f) {
+                centre = G.col(best);
+                centre_f = f[std::size_t(best)];
+            } else {
+                step = std::max(step * 0.85, 1e-9);
+            }
+            run.end_iteration();
+        }
+    }
+};
+
 inline Registry make_test_registry() {
     Registry registry;
     encodings::register_components(registry);
     algorithms::register_components(registry);
+    registry.set_origin("tests/algorithms (a throw-away algorithm)");
+    registry.add(AlgorithmEntry{
+        {"throw-away-local-search", "(1+lambda) local search, registered by the tests", {}},
+        "cartesian",
+        "the tests",
+        [](const ParameterSet&, const Registry&) { return AnyOptimizer(ThrowAwayLocalSearch{}); }});
     return registry;
 }
 
@@ -110,6 +161,23 @@ inline const Registry& test_registry() {
 }
 
 using Overrides = std::map<std::string, ParameterValue>;
+
+// Every algorithm the test registry holds, in name order.
+inline std::vector<std::string> registered_algorithms(const Registry& registry = test_registry()) {
+    std::vector<std::string> names;
+    for (const auto& [name, entry] : registry.algorithms())
+        names.push_back(name);
+    return names;
+}
+
+// A small population for an algorithm that has one, so that contract runs are many generations
+// long and fast; cmaes and lshade size theirs from the dimension.
+inline Overrides small_population(const std::string& name, std::int64_t size,
+                                  const Registry& registry = test_registry()) {
+    if (name == "cmaes" || name == "lshade") return {};
+    if (!registry.algorithm(name).info.find("population")) return {};
+    return {{"population", size}};
+}
 
 inline AnyOptimizer make_algorithm(const std::string& name, const Overrides& overrides = {},
                                    const Registry& registry = test_registry()) {

@@ -225,14 +225,17 @@ class Report:
         runs.sort(key=lambda x: (self.results.problems.index(x.problem),
                                  self.results.algorithms.index(x.algorithm), x.run))
         header = [[doc.HeaderCell(t) for t in ("Problem", "Algorithm", "Run", "Seed",
-                                               "Best fitness", "Stop reason")]]
+                                               "Best fitness", "Violation", "Stop reason")]]
         rows = [[doc.Cell(x.problem), doc.Cell(x.algorithm), doc.Cell(str(x.run), numeric=True),
                  doc.Cell(str(x.seed), numeric=True),
                  doc.Cell(format_number(x.best_fitness) if x.finite else "∞ (none finite)",
                           numeric=True),
+                 doc.Cell(format_number(x.violation), numeric=True),
                  doc.Cell(x.stop_reason or "—")] for x in runs[:MAX_LISTED * 5]]
         notes = ["These runs ended without a feasible solution; their values are in the tables "
-                 "above only where finite."]
+                 "above only where finite. Violation: how far the best solution is from feasible "
+                 "(the problem's constraint violation, e.g. how deep a path reaches into collision "
+                 "zones)."]
         if len(runs) > len(rows):
             notes.append(f"... and {len(runs) - len(rows)} more (see runs.csv).")
         return doc.Table(f"{len(runs)} run{'s' if len(runs) > 1 else ''} without a feasible "

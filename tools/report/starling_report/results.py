@@ -39,6 +39,7 @@ class RunResult:
     iterations: object
     stop_reason: str
     wall_seconds: object
+    violation: float = 0.0  # the best solution's constraint violation (inf when null)
 
     @property
     def finite(self):
@@ -263,13 +264,18 @@ def _parse_run(record, where):
     solution = record.get("solution") or {}
     if not isinstance(solution, dict):
         raise ReportError(f"{where}: 'solution' must be an object")
+    try:
+        violation = _number(record.get("violation", 0.0))
+    except TypeError as e:
+        raise ReportError(f"{where}: violation: {e}")
     return RunResult(line=0, index=index, problem=problem, algorithm=algorithm, run=run,
                      seed=record.get("seed"), best_fitness=best,
                      feasible=bool(record.get("feasible", math.isfinite(best))), terms=terms,
                      solution=solution, trace=_parse_trace(record.get("trace"), where),
                      evaluations=record.get("evaluations"), iterations=record.get("iterations"),
                      stop_reason=str(record.get("stop_reason", "")),
-                     wall_seconds=record.get("wall_seconds"))
+                     wall_seconds=record.get("wall_seconds"),
+                     violation=violation)
 
 
 def _read_runs(directory, warnings):

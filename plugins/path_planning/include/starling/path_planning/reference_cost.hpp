@@ -10,9 +10,9 @@
 // made on cross and dot products; an angle is computed only when it is added to the cost (or
 // when the test is too close to call, so the decision is the public code's).
 
+#include "starling/constraints.hpp"
 #include "starling/path_planning/cost_breakdown.hpp"
 #include "starling/path_planning/path_model.hpp"
-#include "starling/constraints.hpp"
 
 #include <memory>
 #include <span>
@@ -45,9 +45,9 @@ class ReferenceCost {
         double x_min, x_max, y_min, y_max;
     };
     struct ThreatTally {
-        double band = 0.0;         // the public code's finite part: (R + D + S) - d per pair
+        double band = 0.0;  // the public code's finite part: (R + D + S) - d per pair
         std::size_t collisions = 0;
-        double depth = 0.0;        // summed (R + D) - d over the colliding pairs
+        double depth = 0.0;  // summed (R + D) - d over the colliding pairs
     };
     // Fills the path points and segments; false when a waypoint is off the grid.
     bool load_path(std::span<const double> x, double& altitude_cost, double& below_ground) const;

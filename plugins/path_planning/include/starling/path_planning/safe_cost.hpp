@@ -11,9 +11,9 @@
 //       the scenario's thresholds are free; the thresholds default to 0, the paper's form).
 // A path is feasible when every term is finite. docs/cost-model.md justifies each choice.
 
+#include "starling/constraints.hpp"
 #include "starling/path_planning/cost_breakdown.hpp"
 #include "starling/path_planning/path_model.hpp"
-#include "starling/constraints.hpp"
 
 #include <memory>
 #include <span>
