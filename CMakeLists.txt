@@ -48,6 +48,7 @@ add_subdirectory(problems)
 add_subdirectory(algorithms)
 add_subdirectory(plugins)
 add_subdirectory(apps)
+add_subdirectory(python)
 
 if(STARLING_BUILD_TESTS)
   enable_testing()
