@@ -25,7 +25,7 @@ def test_plan_and_plot(root, tmp_path, christmas_dem):
     runs = starling.load_results(out / "quick")
     for algorithm, printed in means.items():
         values = [r["best_fitness"] for r in runs if r["algorithm"] == algorithm]
-        assert float(printed) == round(sum(values) / len(values), 4)
+        assert abs(float(printed) - sum(values) / len(values)) <= 5e-5
     image = matplotlib.image.imread(out / "path.png")
     assert image.shape[0] > 300 and image.shape[1] > 600
     assert image[..., :3].std() > 0.05  # not a blank canvas

@@ -59,6 +59,15 @@ class Figure:
 
 
 @dataclass
+class InteractiveView:
+    """A link to a problem's interactive 3D page; the HTML page also shows it inline."""
+    problem: str
+    page: str  # file name, relative to the report folder
+    caption: str
+    inline: bool = False  # embed it in index.html (the first one: the report opens on it)
+
+
+@dataclass
 class RawMarkdown:
     """Markdown made by another program (`starling stats`); headings are nested below level."""
     text: str

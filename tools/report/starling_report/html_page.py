@@ -1,10 +1,11 @@
 """index.html: one self-contained page (inline CSS, no script, no network) that links only to
-its own figure files, so that it opens from disk in any browser."""
+its own files (figures, the interactive 3D pages, which it may show in a frame), so that it opens
+from disk in any browser."""
 import html
 import re
 
-from .document import (BulletList, Figure, Heading, Notice, Paragraph, RawMarkdown, Table,
-                       heading_shift, slug)
+from .document import (BulletList, Figure, Heading, InteractiveView, Notice, Paragraph,
+                       RawMarkdown, Table, heading_shift, slug)
 
 CSS = """
 body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #1a1a1a;
@@ -30,6 +31,7 @@ tbody tr:nth-child(even) { background: #f7f7f7; }
 .notice { background: #fff6d6; border-left: 5px solid #e0a800; padding: .6em 1em; margin: 1em 0; }
 figure { margin: 1.2em 0 2em; }
 figure img { max-width: 100%; height: auto; border: 1px solid #ddd; }
+iframe.view3d { width: 100%; height: 860px; border: 1px solid #ddd; }
 figcaption { font-size: .92em; color: #333; margin-top: .4em; }
 footer { margin-top: 3em; font-size: .85em; color: #666; border-top: 1px solid #ccc; }
 """
@@ -163,6 +165,12 @@ def render_html(title, blocks, footer):
                 f'width="{f.width}" height="{f.height}" alt="{html.escape(f.caption)}"></a>'
                 f"<figcaption><strong>Figure {block.number}.</strong> {inline(f.caption)} "
                 f'(<a href="{html.escape(f.pdf)}">PDF</a>)</figcaption></figure>')
+        elif isinstance(block, InteractiveView):
+            link = (f'<p><a href="{html.escape(block.page)}"><strong>{inline(block.problem)}'
+                    f'</strong>: open the interactive 3D view</a> — {inline(block.caption)}</p>')
+            frame = (f'<iframe class="view3d" src="{html.escape(block.page)}" '
+                     f'title="{html.escape(block.problem)}: interactive 3D view"></iframe>')
+            body.append(link + (frame if block.inline else ""))
         elif isinstance(block, RawMarkdown):
             body.append(markdown_to_html(block.text, block.level))
         else:

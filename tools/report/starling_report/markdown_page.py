@@ -1,7 +1,8 @@
 """README.md: the same blocks as index.html, as Markdown (pipe tables, images, blockquotes)."""
 import re
 
-from .document import (BulletList, Figure, Heading, Notice, Paragraph, RawMarkdown, Table,
+from .document import (BulletList, Figure, Heading, InteractiveView, Notice, Paragraph,
+                       RawMarkdown, Table,
                        flat_header, heading_shift)
 
 
@@ -62,6 +63,9 @@ def render_markdown(title, blocks, footer):
             f = block.file
             out.append(f"![Figure {block.number}]({f.png})\n\n"
                        f"*Figure {block.number}. {escape(f.caption)}* ([PDF]({f.pdf}))")
+        elif isinstance(block, InteractiveView):
+            out.append(f"[{escape(block.problem)}: interactive 3D view]({block.page}) — "
+                       f"{escape(block.caption)}")
         elif isinstance(block, RawMarkdown):
             out.append(_nest_headings(block.text, block.level))
         else:

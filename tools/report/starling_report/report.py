@@ -11,6 +11,7 @@ from . import document as doc
 from .boxplot import boxplot_figure
 from .convergence import convergence_figure
 from .html_page import render_html
+from .interactive_view import interactive_view_page, plotly_available
 from .markdown_page import render_markdown
 from .problem_kinds import final_error, is_uav_path, known_optimum
 from .side_view import side_view_figure
@@ -93,6 +94,7 @@ class Report:
                 "count as 0 and are not drawn on the log axis; (+k ∞): k runs without a finite "
                 "value).", log_scale=True))
         self.path_figures = []  # (problem, [FigureFile])
+        self.interactive_views = []  # (problem, page file, [algorithm])
         for p in self.problems:
             info = r.problem_info[p]
             if not is_uav_path(info):
@@ -117,6 +119,34 @@ class Report:
             drawn.append(self._keep(side_view_figure(scene, overall, colour, marker,
                                                      self.report_dir, self._stem(f"side-{p}"))))
             self.path_figures.append((p, drawn))
+            self.draw_interactive_view(p, scene)
+
+    def draw_interactive_view(self, problem, scene):
+        """interactive-<problem>.html, when Debian's python3-plotly is there."""
+        if not plotly_available():
+            if not self.notices or "python3-plotly" not in self.notices[-1]:
+                self.notices.append("The interactive 3D views need plotly (apt-get install "
+                                    "python3-plotly): they are left out.")
+            return
+        page = f"interactive-{self._stem(problem)}.html"
+        shown = interactive_view_page(self.results, scene, self.palette, self.report_dir, page)
+        if shown:
+            self.interactive_views.append((problem, page, list(shown)))
+            self.log(f"wrote {os.path.join(self.report_dir, page)}")
+
+    def interactive_blocks(self):
+        if not self.interactive_views:
+            return []
+        blocks = [doc.Heading(2, "Interactive 3D view")]
+        for k, (problem, page, algorithms) in enumerate(self.interactive_views):
+            blocks.append(doc.InteractiveView(
+                problem, page,
+                f"terrain, threats at their true heights and the best path of "
+                f"{', '.join(algorithms)}; drag to rotate, scroll to zoom, click a legend entry "
+                f"to hide or show an algorithm; hover a waypoint for its height above ground "
+                f"and its leg's least clearance (a self-contained page, no network needed).",
+                inline=k == 0))
+        return blocks
 
     # ---- tables --------------------------------------------------------------------------
     def reference_algorithm(self):
@@ -316,6 +346,7 @@ class Report:
         blocks = [doc.Heading(1, title)]
         blocks.append(doc.Paragraph(f"Results directory: `{os.path.abspath(self.results.directory)}`."))
         blocks += self.notice_blocks(self.results.warnings)
+        blocks += self.interactive_blocks()  # the report opens on the 3D view
         blocks += self.experiment_blocks()
         blocks += self.statistics_blocks()
         blocks += self.figure_blocks()
