@@ -110,7 +110,14 @@ int command_stats(const std::vector<std::string>& args, const Registry& registry
     section("tests",
             caption_base + " -- paired tests at alpha " + fmt::format("{}", analysis.alpha),
             tests_table);
-    section("friedman", caption_base + " -- Friedman ranks and Holm post-hoc", friedman_table);
+    // A Friedman test needs two problems or more: under --table all its empty table is left
+    // out for one line saying why (--table friedman still prints it, with the same note).
+    if (which == "all" && !analysis.friedman.note.empty())
+        std::cout << (markdown ? "" : "% ") << "Friedman ranks: not computed ("
+                  << analysis.friedman.note << ").\n";
+    else
+        section("friedman", caption_base + " -- Friedman ranks and Holm post-hoc",
+                friedman_table);
     return 0;
 }
 
