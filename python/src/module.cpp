@@ -147,7 +147,7 @@ py::dict evaluate(const std::string& scenario, const std::string& encoding_name,
     for (Eigen::Index j = 0; j < rows; ++j)
         std::copy(genotypes.data(j, 0), genotypes.data(j, 0) + dimension, G.col(j).data());
     Matrix D(Eigen::Index(problem.dimension()), rows);
-    std::vector<Evaluation> evaluations(std::size_t(rows));
+    std::vector<Evaluation> evaluations(static_cast<std::size_t>(rows));
     {
         py::gil_scoped_release release;
         for (Eigen::Index j = 0; j < rows; ++j) {

@@ -120,8 +120,8 @@ def plan(scenario, algorithm="spso", seed=1, *, encoding=None, mode=None, nodes=
 
 def evaluate(scenario, encoding, genotypes, *, mode=None):
     """Costs of genotypes on a scenario, as `starling evaluate`: genotypes is an (N, D) array,
-    one genotype per row in the encoding's order (spherical-chain: r1..rn, psi1..psin,
-    phi1..phin). Returns a dict of numpy arrays: 'cost' (N), 'feasible' (N), 'terms' ({name: (N)})
+    one genotype per row in genotype order (spherical-chain: r1, psi1, phi1, r2, ... as
+    plan() returns them). Returns a dict of numpy arrays: 'cost' (N), 'feasible' (N), 'terms' ({name: (N)})
     and 'decision' (N, 3n: the decoded waypoints one after another, x, y, z, z above ground)."""
     array = _np.asarray(genotypes, dtype=float)
     if array.ndim == 1:

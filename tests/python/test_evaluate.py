@@ -16,7 +16,8 @@ def test_evaluate_matches_the_cli_and_plan(cli, tmp_path):
     plans = [starling.plan(SYNTHETIC, seed=s, population=10, iterations=3) for s in (1, 2, 3)]
     genotypes = np.array([p["genotype"] for p in plans])
     n = genotypes.shape[1] // 3
-    header = [f"{a}{k}" for a in ("r", "psi", "phi") for k in range(1, n + 1)]
+    # The CLI's named columns; a genotype holds them point by point (r1, psi1, phi1, r2, ...).
+    header = [f"{a}{k}" for k in range(1, n + 1) for a in ("r", "psi", "phi")]
     table = tmp_path / "genotypes.csv"
     with table.open("w", newline="") as f:
         w = csv.writer(f)

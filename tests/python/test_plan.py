@@ -17,17 +17,22 @@ def cli_plan(cli, tmp_path, scenario, *args):
     return json.loads((out / "plan.json").read_text())
 
 
+def number(value):
+    """plan.json writes infinity as null."""
+    return float("inf") if value is None else value
+
+
 def assert_same_plan(plan, expected):
     result = expected["result"]
-    assert plan["fitness"] == result["fitness"]
+    assert plan["fitness"] == number(result["fitness"])
     assert plan["feasible"] == result["feasible"]
-    assert plan["terms"] == result["terms"]
+    assert plan["terms"] == {k: number(v) for k, v in result["terms"].items()}
     assert plan["evaluations"] == result["evaluations"]
     assert plan["iterations"] == result["iterations"]
     assert plan["stop_reason"] == result["stop_reason"]
     assert plan["genotype"].tolist() == expected["genotype"]
     assert plan["decision"].tolist() == expected["decision"]
-    assert plan["trace"]["best"].tolist() == expected["trace"]["best"]
+    assert plan["trace"]["best"].tolist() == [number(b) for b in expected["trace"]["best"]]
     assert plan["trace"]["evaluations"].tolist() == expected["trace"]["evaluations"]
     for key in ("x", "y", "agl", "amsl"):
         assert plan["path"][key].tolist() == [p[key] for p in expected["solution"]["path"]]

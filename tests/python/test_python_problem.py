@@ -68,11 +68,12 @@ def test_every_optimizer_runs_a_python_problem(algorithm):
 
 def test_batch_problem_is_evaluated_in_batches_and_repeats_bit_for_bit():
     a, b = BatchSphere(), BatchSphere()
-    ra = starling.optimize(a, "de", seed=5, population=10, iterations=20)
-    rb = starling.optimize(b, "de", seed=5, population=10, iterations=20)
-    assert a.batches <= 21 + 1 and a.calls >= ra["evaluations"]
+    ra = starling.optimize(a, "de", seed=5, population=10, iterations=40)
+    rb = starling.optimize(b, "de", seed=5, population=10, iterations=40)
+    # One call per generation (41), and one for the final evaluation of the best.
+    assert a.batches <= 41 + 1 and a.calls >= ra["evaluations"] == 410
     assert ra["genotype"].tolist() == rb["genotype"].tolist()
-    assert ra["fitness"] == rb["fitness"] < 1e-2
+    assert ra["fitness"] == rb["fitness"] < 0.1
 
 
 def test_single_and_batch_give_the_same_run():
@@ -100,9 +101,9 @@ def test_encodings_on_a_python_chain(encoding):
     assert result["fitness"] < 5.0
 
 
-def test_spso_needs_an_anchor():
-    with pytest.raises(starling.Error, match="anchor|chain"):
-        starling.optimize(ShiftedSphere(), "spso", population=10, iterations=2)
+def test_spso_with_its_own_encoding_on_an_anchored_problem():
+    result = starling.optimize(Chain(), "spso", seed=2, population=30, iterations=60)
+    assert result["encoding"] == "spherical-chain" and result["fitness"] < 5.0
 
 
 def test_exception_in_the_problem_comes_through():

@@ -19,7 +19,7 @@ runs: 3
 termination: {{iterations: 8}}
 problems:
   - {{name: uav-path, label: synthetic-1, scenario: {scenario}, nodes: 8}}
-  - {{name: sphere, dimension: 5}}
+  - {{name: sphere, dimension: 6}}
 algorithms:
   - {{name: spso, population: 12}}
   - {{name: de, population: 12}}
