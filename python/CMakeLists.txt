@@ -9,6 +9,13 @@ option(STARLING_BUILD_PYTHON "Build the Python module (needs pybind11-dev and py
 if(NOT STARLING_BUILD_PYTHON)
   return()
 endif()
+if(STARLING_SANITIZE)
+  # An ASan-instrumented extension cannot be loaded into Debian's (uninstrumented) python3
+  # without preloading the ASan runtime: the sanitizer build leaves the module out; the release
+  # and ci builds build and test it.
+  message(STATUS "starling Python module: not built under STARLING_SANITIZE")
+  return()
+endif()
 set(STARLING_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
     "the Python the module is built for (Debian's, not a pyenv one on PATH)")
 if(NOT EXISTS ${STARLING_PYTHON_EXECUTABLE})

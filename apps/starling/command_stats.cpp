@@ -116,8 +116,7 @@ int command_stats(const std::vector<std::string>& args, const Registry& registry
         std::cout << (markdown ? "" : "% ") << "Friedman ranks: not computed ("
                   << analysis.friedman.note << ").\n";
     else
-        section("friedman", caption_base + " -- Friedman ranks and Holm post-hoc",
-                friedman_table);
+        section("friedman", caption_base + " -- Friedman ranks and Holm post-hoc", friedman_table);
     return 0;
 }
 

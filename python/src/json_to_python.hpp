@@ -1,8 +1,8 @@
 #pragma once
 // nlohmann::json -> Python objects: null None, booleans, integers, floats, strings, lists, dicts.
 
-#include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
+#include <nlohmann/json.hpp>
 
 namespace starling::python {
 

@@ -65,8 +65,8 @@ py::dict solve_with(const AnyProblem& problem, const Solver& s, Termination term
     RunResult result;
     {
         py::gil_scoped_release release;
-        result = solve(problem, s.encoding, s.optimizer, termination, seed, {}, {},
-                       s.algorithm_name);
+        result =
+            solve(problem, s.encoding, s.optimizer, termination, seed, {}, {}, s.algorithm_name);
     }
     py::dict d = result_to_python(result);
     d["algorithm"] = s.algorithm_name;
@@ -106,13 +106,11 @@ py::dict plan(const std::string& scenario, const std::string& algorithm, std::ui
     return d;
 }
 
-py::dict optimize(const py::object& user_problem, const std::string& algorithm,
-                  std::uint64_t seed, const std::optional<std::string>& encoding,
-                  const py::dict& parameters, const py::dict& encoding_parameters,
-                  const py::dict& limits) {
+py::dict optimize(const py::object& user_problem, const std::string& algorithm, std::uint64_t seed,
+                  const std::optional<std::string>& encoding, const py::dict& parameters,
+                  const py::dict& encoding_parameters, const py::dict& limits) {
     const auto registry = Session::instance().registry();
-    const Termination termination =
-        termination_from_python(limits, ConfigLocation{"optimize", ""});
+    const Termination termination = termination_from_python(limits, ConfigLocation{"optimize", ""});
     if (!termination.any())
         throw Error("optimize: give a limit: iterations=, evaluations=, seconds= or target=");
     const AnyProblem problem{PythonProblem(user_problem)};
@@ -127,9 +125,10 @@ py::dict evaluate(const std::string& scenario, const std::string& encoding_name,
     const auto registry = Session::instance().registry();
     registry->encoding(encoding_name);  // an unknown name fails here, listing the known ones
     if (genotypes.ndim() != 2)
-        throw Error(fmt::format("genotypes: expected a 2-D array, one genotype per row; got {} "
-                                "dimension(s)",
-                                genotypes.ndim()));
+        throw Error(
+            fmt::format("genotypes: expected a 2-D array, one genotype per row; got {} "
+                        "dimension(s)",
+                        genotypes.ndim()));
     const auto rows = Eigen::Index(genotypes.shape(0));
     const auto dimension = std::size_t(genotypes.shape(1));
     // From here as `starling evaluate` does it (plugins/path_planning/src/command_evaluate.cpp).
@@ -234,7 +233,8 @@ py::dict list_components() {
         item["origin"] = e.origin;
         j["algorithms"].push_back(item);
     }
-    for (const char* kind : {"problems", "encodings"}) j[kind] = nlohmann::json::array();
+    for (const char* kind : {"problems", "encodings"})
+        j[kind] = nlohmann::json::array();
     for (const auto& [name, e] : registry->problems()) {
         auto item = to_json(e.info);
         item["origin"] = e.origin;
@@ -272,9 +272,8 @@ PYBIND11_MODULE(_starling, m) {
 
     m.def("version", [] { return std::string(starling::version()); });
     m.def("git_commit", [] { return std::string(starling::git_commit()); });
-    m.def("load_plugin", [](const std::filesystem::path& file) {
-        Session::instance().load_plugin(file);
-    });
+    m.def("load_plugin",
+          [](const std::filesystem::path& file) { Session::instance().load_plugin(file); });
     m.def("plugin_files_in", &starling::plugin_files_in);
     m.def("plugins", [] { return Session::instance().registry()->plugins(); });
     m.def("list", &sp::list_components);
@@ -284,8 +283,8 @@ PYBIND11_MODULE(_starling, m) {
     m.def("optimize", &sp::optimize, py::arg("problem"), py::arg("algorithm"), py::arg("seed"),
           py::arg("encoding"), py::arg("parameters"), py::arg("encoding_parameters"),
           py::arg("limits"));
-    m.def("evaluate", &sp::evaluate, py::arg("scenario"), py::arg("encoding"),
-          py::arg("genotypes"), py::arg("mode"));
+    m.def("evaluate", &sp::evaluate, py::arg("scenario"), py::arg("encoding"), py::arg("genotypes"),
+          py::arg("mode"));
     m.def("run", &sp::run, py::arg("experiment"), py::arg("out"), py::arg("threads"),
           py::arg("resume"), py::arg("progress"));
     m.def("load_results", &sp::load_results, py::arg("directory"));

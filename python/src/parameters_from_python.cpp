@@ -16,8 +16,7 @@ std::string python_type(const py::handle& value) {
 
 bool is_integer(const py::handle& value) {
     return !py::isinstance<py::bool_>(value) &&
-           (py::isinstance<py::int_>(value) ||
-            py::hasattr(value, "__index__"));  // numpy integers
+           (py::isinstance<py::int_>(value) || py::hasattr(value, "__index__"));  // numpy integers
 }
 
 bool is_real(const py::handle& value) {
@@ -29,9 +28,9 @@ bool is_real(const py::handle& value) {
 ParameterValue convert(const ParameterSpec& spec, const py::handle& value,
                        const ConfigLocation& where) {
     auto wrong = [&](const char* expected) {
-        return ConfigError(where, fmt::format("expected {}, got {} ({})", expected,
-                                              py::repr(value).cast<std::string>(),
-                                              python_type(value)));
+        return ConfigError(where,
+                           fmt::format("expected {}, got {} ({})", expected,
+                                       py::repr(value).cast<std::string>(), python_type(value)));
     };
     switch (spec.type) {
         case ParameterType::boolean:
@@ -54,8 +53,9 @@ ParameterValue convert(const ParameterSpec& spec, const py::handle& value,
             std::size_t i = 0;
             for (const auto& item : value) {
                 if (!is_real(item))
-                    throw ConfigError(where.index(i), fmt::format("expected a real number, got {}",
-                                                                  py::repr(item).cast<std::string>()));
+                    throw ConfigError(where.index(i),
+                                      fmt::format("expected a real number, got {}",
+                                                  py::repr(item).cast<std::string>()));
                 list.push_back(item.cast<double>());
                 ++i;
             }
@@ -106,8 +106,9 @@ Termination termination_from_python(const py::dict& values, const ConfigLocation
                                                   py::repr(value).cast<std::string>()));
             (name == "seconds" ? t.seconds : t.target) = x;
         } else {
-            throw ConfigError(at, "not a termination limit; expected iterations, evaluations, "
-                                  "seconds or target");
+            throw ConfigError(at,
+                              "not a termination limit; expected iterations, evaluations, "
+                              "seconds or target");
         }
     }
     return t;

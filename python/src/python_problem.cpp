@@ -26,8 +26,8 @@ Vector vector_attribute(const py::object& owner, const char* attribute, const st
         values = {};
     }
     if (!values || values.ndim() != 1)
-        throw Error(fmt::format("problem '{}': '{}' must be a 1-D sequence of numbers", name,
-                                attribute));
+        throw Error(
+            fmt::format("problem '{}': '{}' must be a 1-D sequence of numbers", name, attribute));
     Vector v(values.shape(0));
     std::memcpy(v.data(), values.data(), sizeof(double) * std::size_t(v.size()));
     return v;
@@ -61,9 +61,10 @@ PythonProblem::PythonProblem(py::object problem)
                                 lower.size(), upper.size()));
     for (Eigen::Index i = 0; i < lower.size(); ++i)
         if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || lower[i] > upper[i])
-            throw Error(fmt::format("problem '{}': variable {} has the bounds [{}, {}]: expected "
-                                    "finite numbers with lower <= upper",
-                                    name_, i, lower[i], upper[i]));
+            throw Error(
+                fmt::format("problem '{}': variable {} has the bounds [{}, {}]: expected "
+                            "finite numbers with lower <= upper",
+                            name_, i, lower[i], upper[i]));
     bounds_ = Bounds(std::move(lower), std::move(upper));
     has_batch_ = py::hasattr(p, "evaluate_batch") && !p.attr("evaluate_batch").is_none();
     has_single_ = py::hasattr(p, "evaluate") && !p.attr("evaluate").is_none();
@@ -72,9 +73,10 @@ PythonProblem::PythonProblem(py::object problem)
     if (py::hasattr(p, "anchor") && !p.attr("anchor").is_none()) {
         const py::tuple a = p.attr("anchor").cast<py::tuple>();
         if (a.size() < 2 || a.size() > 3)
-            throw Error(fmt::format("problem '{}': anchor must be (origin, target[, point "
-                                    "dimension])",
-                                    name_));
+            throw Error(
+                fmt::format("problem '{}': anchor must be (origin, target[, point "
+                            "dimension])",
+                            name_));
         py::object holder = py::module_::import("types").attr("SimpleNamespace")(
             py::arg("origin") = a[0], py::arg("target") = a[1]);
         ChainAnchor anchor;
@@ -84,9 +86,10 @@ PythonProblem::PythonProblem(py::object problem)
         if (anchor.target.size() != anchor.origin.size() || anchor.point_dimension == 0 ||
             std::size_t(anchor.origin.size()) != anchor.point_dimension ||
             dimension() % anchor.point_dimension != 0)
-            throw Error(fmt::format("problem '{}': anchor's origin and target must be points of "
-                                    "the dimension that divides the problem's {}",
-                                    name_, dimension()));
+            throw Error(
+                fmt::format("problem '{}': anchor's origin and target must be points of "
+                            "the dimension that divides the problem's {}",
+                            name_, dimension()));
         anchor_ = std::move(anchor);
     }
 }
@@ -131,9 +134,10 @@ void PythonProblem::evaluate_batch(const MatrixView& X, std::span<double> out) c
         values = {};
     }
     if (!values || values.ndim() != 1 || values.shape(0) != rows)
-        throw Error(fmt::format("problem '{}': evaluate_batch(X) with {} rows returned {}: "
-                                "expected {} numbers, one per row",
-                                name_, rows, py::repr(returned).cast<std::string>(), rows));
+        throw Error(
+            fmt::format("problem '{}': evaluate_batch(X) with {} rows returned {}: "
+                        "expected {} numbers, one per row",
+                        name_, rows, py::repr(returned).cast<std::string>(), rows));
     std::memcpy(out.data(), values.data(), sizeof(double) * std::size_t(rows));
 }
 
