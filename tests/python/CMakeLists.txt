@@ -14,6 +14,7 @@ set(python_tests
   test_run_and_results    # run(), load_results(), DataFrame; parity with `starling run`
   test_errors             # exceptions carry the CLI's messages
   test_example            # examples/python/plan_and_plot.py
+  test_installed          # `cmake --install`: the package imports from the prefix
 )
 foreach(module IN LISTS python_tests)
   add_test(NAME "python: ${module}"
@@ -21,7 +22,7 @@ foreach(module IN LISTS python_tests)
                    ${CMAKE_CURRENT_SOURCE_DIR}/${module}.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties("python: ${module}" PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${python_path};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;STARLING_EXECUTABLE_UNDER_TEST=$<TARGET_FILE:starling>;STARLING_SHARED_DIR=${STARLING_SHARED_DIR}"
+    ENVIRONMENT "PYTHONPATH=${python_path};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;STARLING_EXECUTABLE_UNDER_TEST=$<TARGET_FILE:starling>;STARLING_SHARED_DIR=${STARLING_SHARED_DIR};STARLING_BINARY_DIR=${PROJECT_BINARY_DIR};STARLING_CMAKE=${CMAKE_COMMAND}"
     SKIP_RETURN_CODE 77
     LABELS python)
 endforeach()
