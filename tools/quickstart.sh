@@ -23,5 +23,4 @@ echo
 "$starling" stats "$out" --reference spso --table tests
 # The report's own progress lines are left out (--quiet); its warnings still reach stderr.
 "$starling" report "$out" --quiet >/dev/null
-echo
 echo "report: $(cd "$out" && pwd)/report/index.html"

@@ -11,7 +11,7 @@ import os
 import numpy as np
 
 from .style import THREAT_COLOUR
-from .top_view import best_run
+from .top_view import best_run, run_label
 from .view_3d import _ceiling
 
 MAX_SURFACE_CELLS = 160  # per side: enough relief, a page that stays light
@@ -119,10 +119,9 @@ def interactive_view_page(results, scene, palette, report_dir, file_name):
         finite = [c for c in legs if math.isfinite(c)]
         worst_clearance[algorithm] = min(finite) if finite else math.nan
         colour = palette.colour(algorithm)
-        fitness = f"{run.best_fitness:.4g}" if run.finite else "∞"
         traces.append(go.Scatter3d(
             x=path["x"], y=path["y"], z=path["amsl"], mode="lines+markers",
-            name=f"{algorithm} ({fitness}{'' if run.feasible else ', infeasible'})",
+            name=f"{algorithm} ({run_label(run)})",
             legendgroup=algorithm, line=dict(color=colour, width=6),
             marker=dict(size=4, color=colour), text=texts, hovertemplate="%{text}<extra></extra>"))
     start_x = [scene.start[0]]
@@ -171,7 +170,7 @@ def interactive_view_page(results, scene, palette, report_dir, file_name):
 table {{ border-collapse: collapse; }} td, th {{ padding: .2em .8em; text-align: left; }}</style>
 </head>
 <body>
-<p><a href="index.html">← the report</a></p>
+<p><a href="index.html" target="_top">← the report</a></p>
 {body}
 <p>Terrain surface, threats as cylinders of their collision radius up to their top (a threat
 without a top is drawn to the view's ceiling), the best run of each algorithm (feasible before
