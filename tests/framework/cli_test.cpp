@@ -115,3 +115,34 @@ TEST_CASE("starling run prints one line per run and a summary", "[cli]") {
     CHECK_THAT(out.text, Catch::Contains("spso") && Catch::Contains("pso"));
     CHECK_THAT(out.text, Catch::Contains("mean"));
 }
+
+TEST_CASE("starling stats leaves out the Friedman table of a single problem", "[cli]") {
+    const std::string pid = std::to_string(::getpid());
+    auto stats_of = [&](const std::string& name, const std::string& problems) {
+        const auto file = temp_file(name + ".yaml",
+                                    "seed: 3\nruns: 3\ntermination: {evaluations: 600}\n"
+                                    "problems: " +
+                                        problems +
+                                        "\n"
+                                        "algorithms: [{name: pso, population: 10}, {name: "
+                                        "de, population: 10}]\n");
+        const auto out_dir = file.parent_path() / (name + "-" + pid);
+        std::filesystem::remove_all(out_dir);
+        const auto run =
+            run_starling("run " + file.string() + " --quiet --out " + out_dir.string());
+        REQUIRE(run.status == 0);
+        return run_starling("stats " + out_dir.string());
+    };
+    const auto one = stats_of("one-problem", "[{name: sphere, dimension: 4}]");
+    INFO(one.text);
+    REQUIRE(one.status == 0);
+    CHECK_THAT(one.text, !Catch::Contains("Friedman ranks and Holm"));
+    CHECK_THAT(one.text, Catch::Contains("Friedman ranks: not computed (needs at least two "
+                                         "problems and two algorithms)."));
+    const auto two =
+        stats_of("two-problems", "[{name: sphere, dimension: 4}, {name: rastrigin, dimension: 4}]");
+    INFO(two.text);
+    REQUIRE(two.status == 0);
+    CHECK_THAT(two.text, Catch::Contains("Friedman ranks and Holm") &&
+                             Catch::Contains("Friedman test over 2 problems and 2 algorithms"));
+}
