@@ -4,6 +4,7 @@
 // are the CLI's bit for bit. The GIL is released while anything runs; a Python problem takes it
 // back for each call into Python.
 
+#include "interrupt_observer.hpp"
 #include "json_to_python.hpp"
 #include "parameters_from_python.hpp"
 #include "python_problem.hpp"
@@ -63,11 +64,13 @@ Solver make_solver(const Registry& registry, const AnyProblem& problem,
 py::dict solve_with(const AnyProblem& problem, const Solver& s, Termination termination,
                     std::uint64_t seed) {
     RunResult result;
+    InterruptObserver interrupt;
     {
         py::gil_scoped_release release;
-        result =
-            solve(problem, s.encoding, s.optimizer, termination, seed, {}, {}, s.algorithm_name);
+        result = solve(problem, s.encoding, s.optimizer, termination, seed, {&interrupt}, {},
+                       s.algorithm_name);
     }
+    if (interrupt.interrupted()) throw py::error_already_set();  // KeyboardInterrupt
     py::dict d = result_to_python(result);
     d["algorithm"] = s.algorithm_name;
     d["encoding"] = s.encoding_name;

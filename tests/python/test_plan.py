@@ -90,3 +90,22 @@ def test_seed_changes_the_numbers_and_repeats_them():
     c = starling.plan(SYNTHETIC, seed=2, population=10, iterations=5)
     assert a["genotype"].tolist() == b["genotype"].tolist()
     assert a["genotype"].tolist() != c["genotype"].tolist()
+
+
+def test_ctrl_c_stops_a_long_plan():
+    """SIGINT while plan() runs (the GIL released) comes through as KeyboardInterrupt soon."""
+    import os
+    import signal
+    import threading
+    import time
+
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            # Far more than the test waits for; `seconds` ends it should the signal be missed.
+            starling.plan(SYNTHETIC, population=500, iterations=10**6, seconds=30)
+    finally:
+        timer.cancel()
+    assert time.monotonic() - start < 10
