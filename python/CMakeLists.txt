@@ -38,7 +38,6 @@ set(STARLING_PYTHON_INSTALL_DIR
     lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages CACHE STRING
     "where `cmake --install` puts the starling package, relative to the prefix")
 set(package_build_dir ${PROJECT_BINARY_DIR}/${STARLING_PYTHON_INSTALL_DIR}/starling)
-set(STARLING_PYTHON_PACKAGE_DIR ${package_build_dir} PARENT_SCOPE)
 set_property(GLOBAL PROPERTY STARLING_PYTHON_PATH ${PROJECT_BINARY_DIR}/${STARLING_PYTHON_INSTALL_DIR})
 
 pybind11_add_module(starling_python MODULE NO_EXTRAS

@@ -25,7 +25,8 @@ ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default="plan-and-plot", help="output folder")
+    parser.add_argument("--out", default="results/plan-and-plot",
+                        help="output folder (default: results/plan-and-plot)")
     parser.add_argument("--iterations", type=int, default=200, help="SPSO iterations")
     parser.add_argument("--threads", type=int, default=0, help="experiment threads (0: all)")
     args = parser.parse_args()
