@@ -15,6 +15,7 @@
 #include "starling/experiment.hpp"
 #include "starling/plugin_loader.hpp"
 #include "starling/results.hpp"
+#include "starling/run_settings.hpp"
 #include "starling/runner.hpp"
 #include "starling/solve.hpp"
 #include "starling/version.hpp"
@@ -65,9 +66,11 @@ py::dict solve_with(const AnyProblem& problem, const Solver& s, Termination term
                     std::uint64_t seed) {
     RunResult result;
     InterruptObserver interrupt;
+    RunOptions options;  // as `starling plan`: the algorithm's constraint rule and initialization
+    options.settings = run_settings(s.algorithm_parameters);
     {
         py::gil_scoped_release release;
-        result = solve(problem, s.encoding, s.optimizer, termination, seed, {&interrupt}, {},
+        result = solve(problem, s.encoding, s.optimizer, termination, seed, {&interrupt}, options,
                        s.algorithm_name);
     }
     if (interrupt.interrupted()) throw py::error_already_set();  // KeyboardInterrupt

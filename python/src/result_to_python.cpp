@@ -41,6 +41,7 @@ py::dict result_to_python(const RunResult& result) {
     py::dict d;
     d["best_fitness"] = result.best_fitness;
     d["feasible"] = result.evaluation.feasible;
+    d["violation"] = result.evaluation.violation;
     d["terms"] = terms;
     d["solution"] = json_to_python(result.solution);
     d["genotype"] = to_array(result.best_genotype);

@@ -26,6 +26,8 @@ def assert_same_plan(plan, expected):
     result = expected["result"]
     assert plan["fitness"] == number(result["fitness"])
     assert plan["feasible"] == result["feasible"]
+    if "violation" in result:  # plan.json may not write it; runs.jsonl does (run tests)
+        assert plan["violation"] == number(result["violation"])
     assert plan["terms"] == {k: number(v) for k, v in result["terms"].items()}
     assert plan["evaluations"] == result["evaluations"]
     assert plan["iterations"] == result["iterations"]
@@ -65,6 +67,10 @@ def test_default_is_two_hundred_iterations_like_the_cli():
     ("spso", ["--set", "population=30", "--set", "iterations=15"], {"population": 30, "iterations": 15}),
     ("de", ["--set", "population=12", "--set", "evaluations=500", "--encoding", "spherical-chain"],
      {"population": 12, "evaluations": 500, "encoding": "spherical-chain"}),
+    # The run's own settings (constraint rule, initial population) reach the run as in the CLI.
+    ("spso", ["--set", "population=20", "--set", "iterations=10", "--set", "constraints=deb",
+              "--set", "initialization=problem"],
+     {"population": 20, "iterations": 10, "constraints": "deb", "initialization": "problem"}),
     ("pso", ["--set", "population=10", "--set", "iterations=5", "--set", "update=asynchronous",
              "--nodes", "8", "--mode", "safe"],
      {"population": 10, "iterations": 5, "update": "asynchronous", "nodes": 8, "mode": "safe"}),
