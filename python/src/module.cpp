@@ -119,7 +119,10 @@ py::dict optimize(const py::object& user_problem, const std::string& algorithm, 
     const Termination termination = termination_from_python(limits, ConfigLocation{"optimize", ""});
     if (!termination.any())
         throw Error("optimize: give a limit: iterations=, evaluations=, seconds= or target=");
-    const AnyProblem problem{PythonProblem(user_problem)};
+    const bool constrained = py::hasattr(user_problem, "evaluate_constrained") &&
+                             !user_problem.attr("evaluate_constrained").is_none();
+    const AnyProblem problem = constrained ? AnyProblem(ConstrainedPythonProblem(user_problem))
+                                           : AnyProblem(PythonProblem(user_problem));
     const Solver s =
         make_solver(*registry, problem, algorithm, encoding, parameters, encoding_parameters);
     return solve_with(problem, s, termination, seed);

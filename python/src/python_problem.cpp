@@ -4,9 +4,11 @@
 
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
+#include <pybind11/stl.h>
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace py = pybind11;
 
@@ -68,8 +70,13 @@ PythonProblem::PythonProblem(py::object problem)
     bounds_ = Bounds(std::move(lower), std::move(upper));
     has_batch_ = py::hasattr(p, "evaluate_batch") && !p.attr("evaluate_batch").is_none();
     has_single_ = py::hasattr(p, "evaluate") && !p.attr("evaluate").is_none();
-    if (!has_batch_ && !has_single_)
-        throw Error(fmt::format("problem '{}': define evaluate(x) or evaluate_batch(X)", name_));
+    has_constrained_ =
+        py::hasattr(p, "evaluate_constrained") && !p.attr("evaluate_constrained").is_none();
+    if (!has_batch_ && !has_single_ && !has_constrained_)
+        throw Error(
+            fmt::format("problem '{}': define evaluate(x), evaluate_batch(X) or "
+                        "evaluate_constrained(x)",
+                        name_));
     if (py::hasattr(p, "anchor") && !p.attr("anchor").is_none()) {
         const py::tuple a = p.attr("anchor").cast<py::tuple>();
         if (a.size() < 2 || a.size() > 3)
@@ -95,6 +102,11 @@ PythonProblem::PythonProblem(py::object problem)
 }
 
 double PythonProblem::evaluate(std::span<const double> x) const {
+    if (!has_single_ && !has_batch_) {  // only evaluate_constrained: the death penalty
+        py::gil_scoped_acquire gil;
+        const ConstrainedCost c = call_constrained(x);
+        return c.violation == 0.0 ? c.cost : std::numeric_limits<double>::infinity();
+    }
     if (!has_single_) {
         double f = 0.0;
         evaluate_batch(MatrixView(Eigen::Map<const Matrix>(x.data(), Eigen::Index(x.size()), 1)),
@@ -108,6 +120,11 @@ double PythonProblem::evaluate(std::span<const double> x) const {
 }
 
 void PythonProblem::evaluate_batch(const MatrixView& X, std::span<double> out) const {
+    if (!has_single_ && !has_batch_) {
+        for (Eigen::Index j = 0; j < X.cols(); ++j)
+            out[std::size_t(j)] = evaluate(column(X, j));
+        return;
+    }
     py::gil_scoped_acquire gil;
     const auto rows = py::ssize_t(X.cols());
     const auto cols = py::ssize_t(X.rows());
@@ -139,6 +156,40 @@ void PythonProblem::evaluate_batch(const MatrixView& X, std::span<double> out) c
                         "expected {} numbers, one per row",
                         name_, rows, py::repr(returned).cast<std::string>(), rows));
     std::memcpy(out.data(), values.data(), sizeof(double) * std::size_t(rows));
+}
+
+ConstrainedCost PythonProblem::call_constrained(std::span<const double> x) const {
+    py::array_t<double> array(py::ssize_t(x.size()));
+    std::memcpy(array.mutable_data(), x.data(), sizeof(double) * x.size());
+    const py::object returned = object_->attr("evaluate_constrained")(array);
+    ConstrainedCost c;
+    try {
+        const auto pair = returned.cast<std::pair<double, double>>();
+        c = {pair.first, pair.second};
+    } catch (const py::cast_error&) {
+        throw Error(
+            fmt::format("problem '{}': evaluate_constrained(x) returned {}: expected "
+                        "(cost, violation)",
+                        name_, py::repr(returned).cast<std::string>()));
+    }
+    if (c.violation < 0.0)
+        throw Error(
+            fmt::format("problem '{}': evaluate_constrained(x) returned the violation {}: "
+                        "expected >= 0 (0: feasible)",
+                        name_, c.violation));
+    return c;
+}
+
+ConstrainedCost ConstrainedPythonProblem::evaluate_constrained(std::span<const double> x) const {
+    py::gil_scoped_acquire gil;
+    return call_constrained(x);
+}
+
+void ConstrainedPythonProblem::evaluate_constrained_batch(const MatrixView& X,
+                                                          std::span<ConstrainedCost> out) const {
+    py::gil_scoped_acquire gil;  // once for the whole batch
+    for (Eigen::Index j = 0; j < X.cols(); ++j)
+        out[std::size_t(j)] = call_constrained(column(X, j));
 }
 
 }  // namespace starling::python

@@ -189,7 +189,9 @@ class Problem:
     Subclass it and define evaluate(self, x) -> float (x a 1-D numpy array, minimised), or
     evaluate_batch(self, X) -> one float per row of X (a 2-D numpy array, one solution per row),
     or both (the optimizers evaluate whole populations through evaluate_batch when there is
-    one). NaN counts as +inf.
+    one). NaN counts as +inf. With constraints, define evaluate_constrained(self, x) ->
+    (cost, violation) instead (violation >= 0, 0 when feasible); the run's rule (the algorithm
+    parameter constraints="deb", "death" or "penalty") then compares solutions.
 
         class Sphere(starling.Problem):
             def __init__(self, n):

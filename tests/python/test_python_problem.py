@@ -191,3 +191,48 @@ def test_python_problem_in_a_thread_takes_the_gil_back():
     t.join()
     expected = starling.optimize(ShiftedSphere(), "pso", seed=4, population=10, iterations=30)
     assert results[0]["genotype"].tolist() == expected["genotype"].tolist()
+
+
+class Disc(starling.Problem):
+    """min x0^2 + x1^2 subject to x0 + x1 >= 1: the optimum is (0.5, 0.5), cost 0.5."""
+
+    def __init__(self):
+        super().__init__([-2.0, -2.0], [2.0, 2.0], name="disc")
+
+    def evaluate_constrained(self, x):
+        return float(x @ x), max(0.0, 1.0 - x[0] - x[1])
+
+
+@pytest.mark.parametrize("rule", ["deb", "penalty", "death"])
+def test_constrained_python_problem_under_every_rule(rule):
+    result = starling.optimize(Disc(), "de", seed=1, population=30, iterations=150,
+                               constraints=rule)
+    x = result["decision"]
+    assert result["feasible"] and result["violation"] == 0.0
+    assert x[0] + x[1] >= 1.0 - 1e-12
+    assert result["fitness"] == pytest.approx(0.5, abs=1e-3)
+    # Without the constraint the same search would go to the origin: it is used.
+    class Free(Disc):
+        evaluate_constrained = None
+
+        def evaluate(self, x):
+            return float(x @ x)
+
+    free = starling.optimize(Free(), "de", seed=1, population=30, iterations=150)
+    assert free["fitness"] < 1e-6
+
+
+def test_constrained_problem_errors():
+    class Negative(Disc):
+        def evaluate_constrained(self, x):
+            return 1.0, -1.0
+
+    with pytest.raises(starling.Error, match="violation -1: expected >= 0"):
+        starling.optimize(Negative(), "pso", population=5, iterations=1)
+
+    class Single(Disc):
+        def evaluate_constrained(self, x):
+            return 1.0
+
+    with pytest.raises(starling.Error, match=r"returned 1\.0: expected \(cost, violation\)"):
+        starling.optimize(Single(), "pso", population=5, iterations=1)
