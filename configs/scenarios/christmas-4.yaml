@@ -1,26 +1,26 @@
-description: two walls with narrow gaps on opposite sides of the direct line, a zigzag
-mode: safe
-terrain: {type: dem, file: ../../../shared/data/ChrismasTerrain.tif}
-start: [400, 2200, 150]
-goal: [4800, 2200, 150]
+# Scenario 4: the first area with two barriers across the straight line (infeasible), each closed
+# towards one map edge; the first has a 78 px pass just south-west of the line, the second one
+# just north-east of it (the long way round each barrier's far end is open too): a zigzag with
+# sharp turns in between.
+# Positions in DEM pixels (x = column, y = row from the north, 1-based) and heights in metres
+# above the ground, as in the public code (christmas-ref). The problem parameter mode: safe (or
+# --mode safe) runs the same file in the safe cost, in metres (docs/cost-model.md).
+description: two barriers with passes on opposite sides of the straight line, a zigzag (infeasible)
+mode: reference
+units: pixel
+terrain:
+  type: dem
+  file: ../../../shared/data/ChrismasTerrain.tif
+start: [200, 100, 150]
+goal: [800, 800, 150]
 nodes: 12
 altitude: {min: 100, max: 200}
 threats:
-  # Each wall is closed at both map edges (neighbouring collision zones overlap) and has one
-  # gap, its collision zones 300 m apart. First wall at x = 1600, gap near y = 2700.
-  - {x: 1600, y: 99, radius: 350}
-  - {x: 1600, y: 799, radius: 350}
-  - {x: 1600, y: 1499, radius: 350}
-  - {x: 1600, y: 2199, radius: 350}
-  - {x: 1600, y: 3201, radius: 350}
-  - {x: 1600, y: 3901, radius: 350}
-  - {x: 1600, y: 4601, radius: 350}
-  # Second wall at x = 3300, gap near y = 1700.
-  - {x: 3300, y: -201, radius: 350}
-  - {x: 3300, y: 499, radius: 350}
-  - {x: 3300, y: 1199, radius: 350}
-  - {x: 3300, y: 2201, radius: 350}
-  - {x: 3300, y: 2901, radius: 350}
-  - {x: 3300, y: 3601, radius: 350}
-  - {x: 3300, y: 4301, radius: 350}
-cost: {drone_size: 1, danger_distance: 50, ground_clearance: 10}
+  - {x: 432, y: 302, radius: 85}
+  - {x: 569, y: 185, radius: 100}
+  - {x: 717, y: 58, radius: 100}
+  - {x: 246, y: 461, radius: 80}
+  - {x: 568, y: 598, radius: 85}
+  - {x: 431, y: 715, radius: 100}
+  - {x: 283, y: 842, radius: 100}
+  - {x: 754, y: 439, radius: 80}

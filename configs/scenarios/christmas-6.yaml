@@ -1,15 +1,27 @@
-description: the rugged south-west, low, among towers whose tops can be overflown only in places
-mode: safe
-terrain: {type: dem, file: ../../../shared/data/ChrismasTerrain.tif}
-start: [300, 2600, 60]
-goal: [3600, 300, 60]
+# Scenario 6: the second area with ten threats lining the straight line on both sides, 9-11 px
+# clear of their collision zones: the straight line is feasible but grazes the danger bands,
+# and wider detours cost more.
+# Positions in DEM pixels (x = column, y = row from the north, 1-based) and heights in metres
+# above the ground, as in the public code (christmas-ref). The problem parameter mode: safe (or
+# --mode safe) runs the same file in the safe cost, in metres (docs/cost-model.md).
+description: second area, ten threats, the straight line just threads a narrow corridor (feasible)
+mode: reference
+units: pixel
+terrain:
+  type: dem
+  file: ../../../shared/data/ChrismasTerrain.tif
+start: [15, 150, 150]
+goal: [790, 872, 150]
 nodes: 12
-altitude: {min: 30, max: 120}
+altitude: {min: 100, max: 200}
 threats:
-  - {x: 1000, y: 2000, radius: 300, height: 60}
-  - {x: 1700, y: 1600, radius: 350}
-  - {x: 1400, y: 800, radius: 250, height: 40}
-  - {x: 2400, y: 1200, radius: 300, height: 150}
-  - {x: 2700, y: 400, radius: 250, height: 50}
-  - {x: 2200, y: 2300, radius: 250}
-cost: {drone_size: 1, danger_distance: 50, ground_clearance: 25}
+  - {x: 40, y: 310, radius: 80}
+  - {x: 277, y: 257, radius: 80}
+  - {x: 245, y: 494, radius: 85}
+  - {x: 465, y: 444, radius: 80}
+  - {x: 424, y: 674, radius: 95}
+  - {x: 661, y: 622, radius: 85}
+  - {x: 629, y: 859, radius: 80}
+  - {x: 516, y: 234, radius: 90}
+  - {x: 353, y: 875, radius: 90}
+  - {x: 826, y: 755, radius: 50}

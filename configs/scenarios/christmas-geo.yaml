@@ -4,7 +4,7 @@
 #   starling plan configs/scenarios/christmas-geo.yaml --takeoff 30 --finish land \
 #       --export mission.waypoints --export mission.plan --export mission.kml
 # (docs/missions.md).
-description: the christmas-1 layout given in latitude/longitude, one threat with a top
+description: an operator's scenario on Christmas Island in latitude/longitude, one threat with a top
 mode: safe
 terrain: {type: dem, file: ../../../shared/data/ChrismasTerrain.tif}
 start: {latitude: -10.50354, longitude: 105.61515, height: 150}
