@@ -18,6 +18,10 @@ add_library(starling_framework SHARED
   src/plugin_loader.cpp
   src/experiment.cpp
   src/runner.cpp
+  src/run_matrix.cpp
+  src/results_directory.cpp
+  src/shard.cpp
+  src/merge.cpp
   src/progress.cpp
   src/results.cpp
   src/statistics.cpp

@@ -10,6 +10,7 @@ add_executable(starling
   command_run.cpp
   command_stats.cpp
   command_report.cpp
+  command_merge.cpp
 )
 target_link_libraries(starling PRIVATE
   starling::framework starling::algorithms starling::problems

@@ -17,7 +17,7 @@ namespace starling::cli {
 
 int command_run(const std::vector<std::string>& args, const Registry& registry) {
     po::options_description options(
-        "starling run EXPERIMENT.yaml [--out DIR] [--threads N] [--resume] [--check]");
+        "starling run EXPERIMENT.yaml [--out DIR] [--threads N] [--resume] [--shard I/N] [--check]");
     options.add_options()("help,h", "show this help")(
         "out,o", po::value<std::string>(),
         "the results directory (default: results/<name>-<date>-<time>)")(
@@ -25,7 +25,9 @@ int command_run(const std::vector<std::string>& args, const Registry& registry) 
         "worker threads; 0: one per hardware thread")(
         "resume",
         "continue the results directory given by --out: keep its finished runs, do "
-        "the rest")("check",
+        "the rest")("shard", po::value<std::string>(),
+                   "run only the I-th of N disjoint, balanced parts of the run matrix (a job "
+                   "array); join the parts with starling merge")("check",
                     "read the file and build every problem, algorithm and encoding, then stop: "
                     "nothing runs, nothing is written")("quiet,q", "no progress output")(
         "experiment", po::value<std::string>(), "the experiment file (YAML)");
@@ -55,12 +57,19 @@ int command_run(const std::vector<std::string>& args, const Registry& registry) 
     }
     if (vm.count("resume") && !vm.count("out"))
         throw Error("--resume needs --out DIR: the results directory to continue");
+    std::optional<Shard> shard;
+    if (vm.count("shard")) {
+        shard = parse_shard(vm["shard"].as<std::string>());
+        if (!vm.count("out"))
+            throw Error("--shard needs --out DIR: each shard writes its own results directory");
+    }
 
     RunnerOptions runner;
     runner.output_directory = vm.count("out") ? std::filesystem::path(vm["out"].as<std::string>())
                                               : default_output_directory(experiment);
     runner.threads = vm["threads"].as<std::size_t>();
     runner.resume = vm.count("resume") > 0;
+    runner.shard = shard;
     runner.keep_records = false;  // everything is in runs.jsonl
     runner.log = &std::cerr;
     runner.progress = vm.count("quiet")            ? ProgressStyle::none
@@ -68,10 +77,12 @@ int command_run(const std::vector<std::string>& args, const Registry& registry) 
                                                    : ProgressStyle::lines;
     const std::size_t total = expand_runs(experiment).size();
     fmt::print(
-        "starling run: experiment '{}', {} runs ({} problems x {} algorithms x {}), "
+        "starling run: experiment '{}', {} runs ({} problems x {} algorithms x {}){}, "
         "results in {}\n",
         experiment.name, total, experiment.problems.size(), experiment.algorithms.size(),
-        experiment.runs, runner.output_directory->string());
+        experiment.runs,
+        shard ? fmt::format(", shard {}: {} of them", shard->describe(), shard->size(total)) : "",
+        runner.output_directory->string());
     std::fflush(stdout);
 
     const RunnerOutcome outcome = run_experiment_matrix(experiment, registry, runner);

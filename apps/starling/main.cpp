@@ -67,7 +67,8 @@ void print_usage(const starling::Registry& registry) {
         "  list        list algorithms, problems and encodings with their parameters\n"
         "  run         run an experiment (problems x algorithms x runs) from YAML\n"
         "  stats       statistics and tables from a results directory\n"
-        "  report      figures and an HTML/Markdown report from a results directory\n",
+        "  report      figures and an HTML/Markdown report from a results directory\n"
+        "  merge       join the results directories of an experiment's shards (--shard I/N)\n",
         starling::version());
     for (const auto& [name, command] : registry.commands())
         fmt::print("  {:<11} {}\n", name, command.summary);
@@ -110,6 +111,7 @@ int main(int argc, char** argv) {
         if (command == "run") return starling::cli::command_run(args, registry);
         if (command == "stats") return starling::cli::command_stats(args, registry);
         if (command == "report") return starling::cli::command_report(args, registry);
+        if (command == "merge") return starling::cli::command_merge(args, registry);
         if (const auto* entry = registry.find_command(command)) return entry->run(args, registry);
         std::cerr << "starling: unknown command '" << command << "'\n\n";
         print_usage(registry);

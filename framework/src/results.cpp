@@ -264,7 +264,7 @@ void JsonlAppender::append(const std::string& line) {
     if (::fdatasync(fd_) != 0) throw Error(system_error("cannot flush", path_));
 }
 
-JsonlContents read_jsonl(const std::filesystem::path& path) {
+JsonlContents read_jsonl(const std::filesystem::path& path, bool keep_lines) {
     JsonlContents contents;
     if (!std::filesystem::exists(path)) return contents;
     std::ifstream in(path, std::ios::binary);
@@ -296,6 +296,7 @@ JsonlContents read_jsonl(const std::filesystem::path& path) {
                                 path.string(), line_number));
             }
             contents.records.push_back(std::move(record));
+            if (keep_lines) contents.lines.push_back(text.substr(start, end + 1 - start));
         }
         start = end + 1;
         contents.valid_bytes = start;

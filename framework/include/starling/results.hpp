@@ -79,11 +79,14 @@ struct JsonlContents {
     std::vector<nlohmann::json> records;  // in file order
     std::uintmax_t valid_bytes = 0;       // length of the file up to the end of the last good line
     bool torn_tail = false;               // the last line was incomplete and was dropped
+    // With keep_lines: each record's line as it is in the file, its newline included (records
+    // and lines share their positions).
+    std::vector<std::string> lines;
 };
 // Reads runs.jsonl. A last line without its newline, or a last line that is not valid JSON, is
 // a torn line: it is dropped and reported in torn_tail. An invalid line before the last is
 // corruption and throws starling::Error naming the line. A missing file reads as empty.
-JsonlContents read_jsonl(const std::filesystem::path& path);
+JsonlContents read_jsonl(const std::filesystem::path& path, bool keep_lines = false);
 
 nlohmann::json read_json_file(const std::filesystem::path& path);
 

@@ -10,6 +10,7 @@
 
 #include "starling/experiment.hpp"
 #include "starling/progress.hpp"
+#include "starling/shard.hpp"
 #include "starling/solve.hpp"
 
 #include <filesystem>
@@ -34,6 +35,9 @@ struct RunnerOptions {
     // must hold the same experiment (its manifest's resolved experiment is compared). Without
     // resume, an existing non-empty directory is an error.
     bool resume = false;
+    // Run only this shard of the matrix (docs/cluster.md); its directory says so, and
+    // `starling merge` joins the shards' directories.
+    std::optional<Shard> shard;
     // Where progress goes, and how (see progress.hpp).
     std::ostream* log = nullptr;
     ProgressStyle progress = ProgressStyle::lines;
@@ -48,6 +52,7 @@ struct RunnerOutcome {
     std::size_t runs_done_before = 0;  // found finished in the directory (--resume)
     std::size_t runs_done_now = 0;
     bool dropped_torn_line = false;  // --resume found and dropped a torn last line
+    std::string interrupted;  // what an MPI session before left in progress ("" for nothing)
     double wall_seconds = 0.0;
 };
 
