@@ -11,6 +11,7 @@ option(STARLING_WERROR "Treat warnings as errors" OFF)
 option(STARLING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STARLING_BUILD_TESTS "Build the test suite" ON)
 option(STARLING_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(STARLING_WITH_MPI "Build the MPI runner (mpirun -n K starling run) when MPI is found" ON)
 
 # Warnings for our own targets only (third-party headers are included as SYSTEM by their targets).
 add_library(starling_warnings INTERFACE)
@@ -33,6 +34,18 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# MPI is optional: without it everything builds, and `starling run --shard` still splits an
+# experiment for a batch scheduler.
+set(STARLING_MPI_FOUND OFF)
+if(STARLING_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(STARLING_MPI_FOUND ON)
+    message(STATUS "starling: MPI ${MPI_CXX_VERSION} found: building the MPI runner")
+  else()
+    message(STATUS "starling: MPI not found: building without the MPI runner (--shard works)")
+  endif()
+endif()
 
 include(cmake/StarlingPlugins.cmake)
 

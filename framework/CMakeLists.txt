@@ -22,6 +22,7 @@ add_library(starling_framework SHARED
   src/results_directory.cpp
   src/shard.cpp
   src/merge.cpp
+  src/mpi_environment.cpp
   src/progress.cpp
   src/results.cpp
   src/statistics.cpp
@@ -49,3 +50,9 @@ set_target_properties(starling_framework PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_features(starling_framework PUBLIC cxx_std_20)
+
+# The MPI runner, in its own library so that nothing else includes mpi.h; built when MPI is
+# found (STARLING_WITH_MPI, on by default), never required.
+if(STARLING_MPI_FOUND)
+  add_subdirectory(mpi)
+endif()

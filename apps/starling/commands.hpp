@@ -16,6 +16,8 @@ void register_builtin_components(Registry& registry);
 int command_list(const std::vector<std::string>& args, const Registry& registry);
 int command_run(const std::vector<std::string>& args, const Registry& registry);
 int command_stats(const std::vector<std::string>& args, const Registry& registry);
+// Under mpirun (built with MPI only): every rank calls it.
+int command_run_mpi(const std::vector<std::string>& args, const Registry& registry);
 int command_merge(const std::vector<std::string>& args, const Registry& registry);
 int command_report(const std::vector<std::string>& args, const Registry& registry);
 

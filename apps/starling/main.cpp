@@ -5,6 +5,9 @@
 #include "starling/error.hpp"
 #include "starling/plugin_loader.hpp"
 #include "starling/version.hpp"
+#ifdef STARLING_HAVE_MPI
+#include "starling/mpi_session.hpp"
+#endif
 
 #include <fmt/format.h>
 #include <boost/program_options/errors.hpp>
@@ -96,6 +99,11 @@ int main(int argc, char** argv) {
     }
     if (args[0] == "--version") {
         fmt::print("starling {} ({})\n", starling::version(), starling::git_commit());
+#ifdef STARLING_HAVE_MPI
+        fmt::print("MPI: {} (mpirun -n K starling run ...)\n", starling::mpi::library_version());
+#else
+        fmt::print("MPI: not built in (use --shard I/N and starling merge)\n");
+#endif
         return 0;
     }
     const std::string command = args[0];

@@ -6,3 +6,9 @@ starling_add_test(NAME experiments_tests
   LIBRARIES starling::framework starling::algorithms yaml-cpp)
 # resume_test.cpp runs the real executable (STARLING_EXECUTABLE) and kills it.
 add_dependencies(experiments_tests starling)
+# mpirun -n K starling run: built when the executable has the MPI runner (framework/mpi).
+if(TARGET starling_mpi)
+  starling_add_test(NAME mpi_tests SOURCES mpi_test.cpp LIBRARIES starling::framework)
+  target_compile_definitions(mpi_tests PRIVATE MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(mpi_tests starling)
+endif()

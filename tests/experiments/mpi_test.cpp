@@ -1,0 +1,272 @@
+// `mpirun -n K starling run` on localhost (oversubscribed: the machine may have fewer cores than
+// ranks): the same bytes as `starling run --threads 1` for every K, a whole job killed at a
+// third and resumed under MPI, a rank killed and named on --resume, and the refusals.
+
+#include "cluster_fixtures.hpp"
+#include "experiment_fixtures.hpp"
+
+#include "starling/results.hpp"
+#include "starling/results_directory.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <thread>
+
+extern char** environ;
+
+using namespace starling;
+using starling::testing::csv_without_wall_time;
+using starling::testing::jsonl_without_timing;
+using starling::testing::manifest_without_timing;
+using starling::testing::quoted;
+using starling::testing::read_text;
+using starling::testing::run_command;
+using starling::testing::run_starling;
+
+namespace {
+
+// 2 problems x 2 algorithms x 8 runs of a few thousand evaluations each.
+const char* const experiment = R"(
+name: mpi-test
+seed: 23
+runs: 8
+termination: {iterations: 250}
+problems:
+  - {name: sphere, label: sphere-6, dimension: 6}
+  - {name: rastrigin, label: rastrigin-5, dimension: 5}
+algorithms:
+  - {name: pso, population: 16}
+  - {name: de, population: 16}
+)";
+constexpr std::size_t total_runs = 32;
+
+// mpirun's options for a test on one machine: as many ranks as asked whatever the cores, as
+// root in CI, shared memory without the single-copy mechanism containers forbid. Leak checks
+// are off in the ranks: Open MPI keeps memory to the end on purpose.
+std::vector<std::string> mpirun(int ranks) {
+    return {MPIEXEC_EXECUTABLE,
+            "--oversubscribe",
+            "--allow-run-as-root",
+            "--mca",
+            "btl_vader_single_copy_mechanism",
+            "none",
+            "-x",
+            "ASAN_OPTIONS=detect_leaks=0",
+            "-n",
+            std::to_string(ranks),
+            STARLING_EXECUTABLE};
+}
+
+std::string command_line(const std::vector<std::string>& words) {
+    std::string line;
+    for (const auto& w : words)
+        line += (line.empty() ? "" : " ") + quoted(w);
+    return line;
+}
+
+testing::CommandOutput run_mpi(int ranks, const std::vector<std::string>& args) {
+    auto words = mpirun(ranks);
+    words.insert(words.end(), args.begin(), args.end());
+    return run_command(command_line(words));
+}
+
+// Starts mpirun in its own process group, output discarded; returns its pid (= the group).
+pid_t spawn_mpi(int ranks, const std::vector<std::string>& args) {
+    auto words = mpirun(ranks);
+    words.insert(words.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& w : words)
+        argv.push_back(w.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
+    pid_t pid = 0;
+    const int rc = posix_spawn(&pid, words[0].c_str(), &actions, &attributes, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
+    REQUIRE(rc == 0);
+    return pid;
+}
+
+std::size_t lines_in(const std::filesystem::path& file) {
+    const std::string text = read_text(file);
+    return std::size_t(std::count(text.begin(), text.end(), '\n'));
+}
+
+void wait_for_lines(const std::filesystem::path& file, std::size_t lines) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (lines_in(file) < lines && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+void check_same_results(const std::filesystem::path& a, const std::filesystem::path& b) {
+    CHECK(jsonl_without_timing(read_text(a / "runs.jsonl")) ==
+          jsonl_without_timing(read_text(b / "runs.jsonl")));
+    CHECK(csv_without_wall_time(read_text(a / "runs.csv")) ==
+          csv_without_wall_time(read_text(b / "runs.csv")));
+    CHECK(manifest_without_timing(read_text(a / "manifest.json")) ==
+          manifest_without_timing(read_text(b / "manifest.json")));
+    CHECK_FALSE(std::filesystem::exists(b / ranks_file_name));
+}
+
+struct Reference {
+    testing::TemporaryDirectory tmp;
+    std::filesystem::path file = tmp / "mpi-test.yaml";
+    std::filesystem::path one = tmp / "one-thread";
+    Reference() {
+        testing::write_text(file, experiment);
+        const auto out =
+            run_starling({"run", file.string(), "--out", one.string(), "--threads", "1", "-q"});
+        INFO(out.text);
+        REQUIRE(out.status == 0);
+        REQUIRE(lines_in(one / "runs.jsonl") == total_runs);
+    }
+};
+
+}  // namespace
+
+TEST_CASE("starling --version says MPI is built in", "[mpi]") {
+    const auto out = run_starling({"--version"});
+    CHECK(out.status == 0);
+    CHECK_THAT(out.text, Catch::Contains("MPI: ") && !Catch::Contains("not built in"));
+}
+
+TEST_CASE("mpirun -n K writes the bytes of one thread, for K = 1, 2, 3", "[mpi]") {
+    Reference ref;
+    for (int ranks : {1, 2, 3}) {
+        const auto dir = ref.tmp / ("ranks-" + std::to_string(ranks));
+        const auto out =
+            run_mpi(ranks, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1"});
+        INFO("ranks: " << ranks << "\n" << out.text);
+        REQUIRE(out.status == 0);
+        CHECK_THAT(out.text, Catch::Contains(std::to_string(ranks) + " MPI ranks x 1 threads"));
+        check_same_results(ref.one, dir);
+    }
+    // Two threads per rank change nothing but the manifest's thread count.
+    const auto two = ref.tmp / "ranks-2-threads-2";
+    const auto out =
+        run_mpi(2, {"run", ref.file.string(), "--out", two.string(), "--threads", "2", "-q"});
+    INFO(out.text);
+    REQUIRE(out.status == 0);
+    CHECK(jsonl_without_timing(read_text(two / "runs.jsonl")) ==
+          jsonl_without_timing(read_text(ref.one / "runs.jsonl")));
+    CHECK(csv_without_wall_time(read_text(two / "runs.csv")) ==
+          csv_without_wall_time(read_text(ref.one / "runs.csv")));
+}
+
+TEST_CASE("an MPI job killed at a third resumes under MPI to the same bytes", "[mpi][resume]") {
+    Reference ref;
+    const auto dir = ref.tmp / "killed";
+    const pid_t job =
+        spawn_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "-q"});
+    wait_for_lines(dir / "runs.jsonl", total_runs / 3);
+    REQUIRE(kill(-job, SIGKILL) == 0);  // mpirun and every rank
+    int status = 0;
+    REQUIRE(waitpid(job, &status, 0) == job);
+    REQUIRE(WIFSIGNALED(status));
+    const auto before = results::read_jsonl(dir / "runs.jsonl", true);
+    INFO("runs finished when killed: " << before.records.size());
+    REQUIRE(before.records.size() >= total_runs / 3);
+    REQUIRE(before.records.size() < total_runs);
+    CHECK(results::read_json_file(dir / "manifest.json")["finished"].is_null());
+
+    const auto resumed = run_mpi(
+        3, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "--resume"});
+    INFO(resumed.text);
+    REQUIRE(resumed.status == 0);
+    CHECK_THAT(resumed.text, Catch::Contains(fmt::format("{} found done", before.records.size())));
+    check_same_results(ref.one, dir);
+    // The runs finished before the kill were kept as they were (wall time included), not redone.
+    const std::string after = read_text(dir / "runs.jsonl");
+    for (const auto& line : before.lines)
+        CHECK(after.find(line) != std::string::npos);
+}
+
+TEST_CASE("a rank that dies is named with its run, and --resume redoes that run",
+          "[mpi][resume]") {
+    Reference ref;
+    const auto dir = ref.tmp / "rank-died";
+    const pid_t job =
+        spawn_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "-q"});
+    // Wait until rank 2 is running a run, then kill that rank alone.
+    long victim = 0;
+    std::size_t its_run = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!victim && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        if (lines_in(dir / "runs.jsonl") < 2) continue;
+        nlohmann::json ranks;
+        try {
+            ranks = results::read_json_file(dir / ranks_file_name);
+        } catch (const std::exception&) {
+            continue;
+        }
+        for (const auto& r : ranks["ranks"])
+            if (r["rank"] == 2 && !r["runs"].empty()) {
+                victim = r["pid"].get<long>();
+                its_run = r["runs"][0].get<std::size_t>();
+            }
+    }
+    REQUIRE(victim > 0);
+    REQUIRE(kill(pid_t(victim), SIGKILL) == 0);
+    int status = 0;
+    REQUIRE(waitpid(job, &status, 0) == job);
+    CHECK(!(WIFEXITED(status) && WEXITSTATUS(status) == 0));  // the job did not end well
+    kill(-job, SIGKILL);  // nothing of it left
+
+    const auto resumed = run_mpi(
+        2, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "--resume"});
+    INFO(resumed.text);
+    REQUIRE(resumed.status == 0);
+    CHECK_THAT(resumed.text,
+               Catch::Contains(fmt::format("run {} (", its_run)) &&
+                   Catch::Contains(fmt::format("on rank 2 (")) &&
+                   Catch::Contains(fmt::format("pid {})", victim)));
+    check_same_results(ref.one, dir);
+}
+
+TEST_CASE("under mpirun: --shard, a locked directory and a bad file are refused once",
+          "[mpi]") {
+    Reference ref;
+    const auto dir = ref.tmp / "refused";
+    const auto shard = run_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--shard",
+                                   "1/3"});
+    CHECK(shard.status != 0);
+    CHECK_THAT(shard.text, Catch::Contains("--shard 1/3 cannot be used under mpirun"));
+    CHECK_FALSE(std::filesystem::exists(dir));
+
+    {
+        const DirectoryLock busy(ref.one);
+        const std::string before = read_text(ref.one / "runs.jsonl");
+        const auto locked = run_mpi(2, {"run", ref.file.string(), "--out", ref.one.string(),
+                                        "--resume", "-q"});
+        CHECK(locked.status != 0);
+        CHECK_THAT(locked.text, Catch::Contains("is being written by another starling job"));
+        CHECK(read_text(ref.one / "runs.jsonl") == before);
+    }
+
+    const auto bad = ref.tmp / "bad.yaml";
+    testing::write_text(bad, "runs: 0\nproblems: [sphere]\nalgorithms: [pso]\n");
+    const auto refused = run_mpi(3, {"run", bad.string(), "--out", dir.string()});
+    CHECK(refused.status != 0);
+    // Said once, by rank 0, not once per rank.
+    const std::string message = "key 'runs'";
+    const auto first = refused.text.find(message);
+    REQUIRE(first != std::string::npos);
+    CHECK(refused.text.find(message, first + 1) == std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir));
+}
