@@ -12,9 +12,9 @@
 namespace starling::cli {
 
 struct RunArguments {
-    bool help = false;              // --help, or no experiment: print usage
-    bool asked_for_help = false;    // --help itself (exit 0 rather than 2)
-    std::string usage;              // the text to print then
+    bool help = false;            // --help, or no experiment: print usage
+    bool asked_for_help = false;  // --help itself (exit 0 rather than 2)
+    std::string usage;            // the text to print then
     std::filesystem::path experiment;
     std::optional<std::filesystem::path> out;
     std::size_t threads = 0;

@@ -42,8 +42,8 @@ std::vector<Expected> matrix_of(const json& experiment, const fs::path& manifest
                 }
         return runs;
     } catch (const json::exception& e) {
-        throw Error(fmt::format("{}: the experiment is not readable: {}", manifest.string(),
-                                e.what()));
+        throw Error(
+            fmt::format("{}: the experiment is not readable: {}", manifest.string(), e.what()));
     }
 }
 
@@ -82,9 +82,10 @@ ShardInput read_shard(const fs::path& dir) {
         throw Error(fmt::format("{}: not a manifest of format {}", manifest_path.string(),
                                 results::format_version));
     if (!in.manifest.contains("shard"))
-        throw Error(fmt::format("{} is not a shard: its manifest has no 'shard' (it was not run "
-                                "with --shard I/N)",
-                                dir.string()));
+        throw Error(
+            fmt::format("{} is not a shard: its manifest has no 'shard' (it was not run "
+                        "with --shard I/N)",
+                        dir.string()));
     try {
         in.shard = shard_from_json(in.manifest["shard"]);
     } catch (const Error& e) {
@@ -92,18 +93,18 @@ ShardInput read_shard(const fs::path& dir) {
     }
     in.runs = results::read_jsonl(dir / "runs.jsonl", true);  // throws on a damaged line
     if (in.runs.torn_tail)
-        throw Error(fmt::format("{} ends in a torn line (shard {} was stopped while writing a "
-                                "run); {}",
-                                (dir / "runs.jsonl").string(), in.shard.describe(),
-                                resume_hint(in)));
+        throw Error(
+            fmt::format("{} ends in a torn line (shard {} was stopped while writing a "
+                        "run); {}",
+                        (dir / "runs.jsonl").string(), in.shard.describe(), resume_hint(in)));
     return in;
 }
 
 std::string list_some(const std::vector<std::size_t>& indices) {
     const std::size_t shown = std::min<std::size_t>(indices.size(), 10);
     std::string text = fmt::format(
-        "{}", fmt::join(std::vector<std::size_t>(indices.begin(), indices.begin() + long(shown)),
-                        ", "));
+        "{}",
+        fmt::join(std::vector<std::size_t>(indices.begin(), indices.begin() + long(shown)), ", "));
     if (shown < indices.size()) text += fmt::format(", ... ({} in all)", indices.size());
     return text;
 }
@@ -119,8 +120,8 @@ MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& o
     if (fs::exists(output) && !fs::is_directory(output))
         throw Error(fmt::format("{} exists and is not a directory", output.string()));
     if (const auto who = DirectoryLock::holder(output))
-        throw Error(fmt::format("{} is being written by {}; choose another --out",
-                                output.string(), *who));
+        throw Error(
+            fmt::format("{} is being written by {}; choose another --out", output.string(), *who));
     if (fs::exists(output) && !fs::is_empty(output))
         throw Error(fmt::format("{} already exists and is not empty; merge into a new directory",
                                 output.string()));
@@ -143,19 +144,19 @@ MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& o
                 first.dir.string(), in.dir.string(), experiment.value("name", std::string()),
                 other.value("name", std::string()), first_difference(experiment, other)));
         if (in.shard.count != first.shard.count)
-            throw Error(fmt::format("{} is shard {} but {} is shard {}: the shards of one merge "
-                                    "must split the experiment the same way",
-                                    in.dir.string(), in.shard.describe(), first.dir.string(),
-                                    first.shard.describe()));
+            throw Error(fmt::format(
+                "{} is shard {} but {} is shard {}: the shards of one merge "
+                "must split the experiment the same way",
+                in.dir.string(), in.shard.describe(), first.dir.string(), first.shard.describe()));
         const auto [it, inserted] = by_index.emplace(in.shard.index, &in);
         if (!inserted)
             throw Error(fmt::format("{} and {} are both shard {}", it->second->dir.string(),
                                     in.dir.string(), in.shard.describe()));
         if (in.manifest["starling"] != first.manifest["starling"])
-            outcome.warnings.push_back(fmt::format(
-                "{} was written by starling {} and {} by starling {}", first.dir.string(),
-                first.manifest["starling"].dump(), in.dir.string(),
-                in.manifest["starling"].dump()));
+            outcome.warnings.push_back(
+                fmt::format("{} was written by starling {} and {} by starling {}",
+                            first.dir.string(), first.manifest["starling"].dump(), in.dir.string(),
+                            in.manifest["starling"].dump()));
     }
     std::vector<std::string> missing;
     for (std::size_t i = 1; i <= first.shard.count; ++i)
@@ -182,12 +183,13 @@ MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& o
                                  r.value("run", std::uint64_t(-1)) == matrix[index].run &&
                                  r.value("seed", std::uint64_t(0)) == matrix[index].seed;
             if (!matches)
-                throw Error(fmt::format("{}: the record of index {} is not a run of the "
-                                        "experiment",
-                                        jsonl.string(), r.value("index", -1)));
+                throw Error(
+                    fmt::format("{}: the record of index {} is not a run of the "
+                                "experiment",
+                                jsonl.string(), r.value("index", -1)));
             if (owner[index])
-                throw Error(fmt::format("run {} is in both {} and {}: the shards overlap",
-                                        index, owner[index]->dir.string(), in.dir.string()));
+                throw Error(fmt::format("run {} is in both {} and {}: the shards overlap", index,
+                                        owner[index]->dir.string(), in.dir.string()));
             if (!in.shard.contains(index))
                 throw Error(fmt::format("{}: run {} is not in shard {}", jsonl.string(), index,
                                         in.shard.describe()));

@@ -87,9 +87,10 @@ DirectoryLock::DirectoryLock(const fs::path& dir) {
         const std::string holder = describe_holder(lock_text(fd_));
         ::close(fd_);
         fd_ = -1;
-        throw Error(fmt::format("{} is being written by {}; wait for it to finish, or choose "
-                                "another directory",
-                                dir.string(), holder));
+        throw Error(
+            fmt::format("{} is being written by {}; wait for it to finish, or choose "
+                        "another directory",
+                        dir.string(), holder));
     }
     const std::string text =
         json{{"host", host_name()}, {"pid", ::getpid()}, {"since", utc_now()}}.dump() + "\n";
@@ -106,8 +107,7 @@ std::optional<std::string> DirectoryLock::holder(const fs::path& dir) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) return std::nullopt;
     std::optional<std::string> who;
-    if (::flock(fd, LOCK_SH | LOCK_NB) != 0)
-        who = describe_holder(lock_text(fd));
+    if (::flock(fd, LOCK_SH | LOCK_NB) != 0) who = describe_holder(lock_text(fd));
     ::close(fd);  // releases the shared lock, if taken
     return who;
 }
@@ -161,9 +161,10 @@ ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir,
         throw Error(fmt::format("{} exists and is not a directory", dir.string()));
     // A job writing here is named before anything else is said or done.
     if (const auto who = DirectoryLock::holder(dir))
-        throw Error(fmt::format("{} is being written by {}; wait for it to finish, or choose "
-                                "another directory",
-                                dir.string(), *who));
+        throw Error(
+            fmt::format("{} is being written by {}; wait for it to finish, or choose "
+                        "another directory",
+                        dir.string(), *who));
     const bool empty = !fs::exists(dir) || holds_nothing(dir);
     if (!empty && !resume)
         throw Error(
@@ -201,10 +202,10 @@ ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir,
             throw Error(fmt::format("{}: {}", manifest_path.string(), e.what()));
         }
         if (before_shard != shard)
-            throw Error(fmt::format(
-                "cannot resume {}: it holds {}, not {}; resume it with {}", dir.string(),
-                shard_text(before_shard), shard_text(shard),
-                before_shard ? "--shard " + before_shard->describe() : "no --shard"));
+            throw Error(
+                fmt::format("cannot resume {}: it holds {}, not {}; resume it with {}",
+                            dir.string(), shard_text(before_shard), shard_text(shard),
+                            before_shard ? "--shard " + before_shard->describe() : "no --shard"));
         started_ = before_manifest.value("started", std::string());
     }
 
@@ -231,9 +232,10 @@ ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir,
                             "is not a run of this experiment",
                             dir.string(), r.value("index", -1)));
         if (shard && !shard->contains(index))
-            throw Error(fmt::format("cannot resume {}: runs.jsonl has run {}, which is not "
-                                    "in shard {}",
-                                    dir.string(), index, shard->describe()));
+            throw Error(
+                fmt::format("cannot resume {}: runs.jsonl has run {}, which is not "
+                            "in shard {}",
+                            dir.string(), index, shard->describe()));
         if (finished[index]++)
             throw Error(fmt::format("cannot resume {}: runs.jsonl holds run index {} twice",
                                     dir.string(), index));
@@ -257,11 +259,10 @@ ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir,
                     if (!run.is_number_unsigned()) continue;
                     const auto index = run.get<std::size_t>();
                     if (index >= specs.size() || finished[index]) continue;
-                    lost.push_back(fmt::format("{} on rank {} ({}, pid {})",
-                                               matrix.describe(specs[index]),
-                                               rank.value("rank", -1),
-                                               rank.value("host", std::string("?")),
-                                               rank.value("pid", 0)));
+                    lost.push_back(
+                        fmt::format("{} on rank {} ({}, pid {})", matrix.describe(specs[index]),
+                                    rank.value("rank", -1), rank.value("host", std::string("?")),
+                                    rank.value("pid", 0)));
                 }
         if (!lost.empty())
             interrupted_ = fmt::format(

@@ -60,8 +60,8 @@ RunResult RunMatrix::run(const RunSpec& spec, ProblemCopies& copies) const {
     const AlgorithmSetup& algorithm = experiment_.algorithms[spec.algorithm];
     const AnyEncoding encoding =
         make_encoding(registry_, algorithm.encoding, algorithm.encoding_parameters, *problem);
-    return solve(*problem, encoding, optimizers_[spec.algorithm], run_termination(experiment_, spec),
-                 spec.seed, {}, {}, algorithm.label);
+    return solve(*problem, encoding, optimizers_[spec.algorithm],
+                 run_termination(experiment_, spec), spec.seed, {}, {}, algorithm.label);
 }
 
 std::string RunMatrix::record_line(const RunSpec& spec, const RunResult& result) const {

@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <ostream>
 #include <mutex>
+#include <ostream>
 #include <thread>
 
 namespace starling {

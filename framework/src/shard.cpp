@@ -38,16 +38,16 @@ Shard parse_shard(const std::string& text) {
         "expected I/N, two whole numbers with 1 <= I <= N (e.g. --shard 2/8 for the second of "
         "eight parts)";
     const auto slash = text.find('/');
-    if (slash == std::string::npos)
-        throw Error(fmt::format("--shard '{}': {}", text, expected));
+    if (slash == std::string::npos) throw Error(fmt::format("--shard '{}': {}", text, expected));
     const auto index = digits(std::string_view(text).substr(0, slash));
     const auto count = digits(std::string_view(text).substr(slash + 1));
     if (!index || !count) throw Error(fmt::format("--shard '{}': {}", text, expected));
     if (*count == 0) throw Error(fmt::format("--shard '{}': N must be at least 1", text));
     if (*index == 0 || *index > *count)
-        throw Error(fmt::format("--shard '{}': I must be between 1 and {} (shards are numbered "
-                                "from 1)",
-                                text, *count));
+        throw Error(
+            fmt::format("--shard '{}': I must be between 1 and {} (shards are numbered "
+                        "from 1)",
+                        text, *count));
     return {*index, *count};
 }
 
@@ -58,14 +58,14 @@ nlohmann::json to_json(const Shard& shard) {
 Shard shard_from_json(const nlohmann::json& j) {
     const auto whole = [&](const char* key) -> std::size_t {
         if (!j.is_object() || !j.contains(key) || !j[key].is_number_unsigned())
-            throw Error(fmt::format("'shard' must be {{\"index\": I, \"count\": N}}, got {}",
-                                    j.dump()));
+            throw Error(
+                fmt::format("'shard' must be {{\"index\": I, \"count\": N}}, got {}", j.dump()));
         return j[key].get<std::size_t>();
     };
     Shard shard{whole("index"), whole("count")};
     if (shard.count == 0 || shard.index == 0 || shard.index > shard.count)
-        throw Error(fmt::format("'shard' {} is not a shard: expected 1 <= index <= count",
-                                j.dump()));
+        throw Error(
+            fmt::format("'shard' {} is not a shard: expected 1 <= index <= count", j.dump()));
     return shard;
 }
 

@@ -184,8 +184,8 @@ TEST_CASE("an MPI job killed at a third resumes under MPI to the same bytes", "[
     REQUIRE(before.records.size() < total_runs);
     CHECK(results::read_json_file(dir / "manifest.json")["finished"].is_null());
 
-    const auto resumed = run_mpi(
-        3, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "--resume"});
+    const auto resumed =
+        run_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "--resume"});
     INFO(resumed.text);
     REQUIRE(resumed.status == 0);
     CHECK_THAT(resumed.text, Catch::Contains(fmt::format("{} found done", before.records.size())));
@@ -196,8 +196,7 @@ TEST_CASE("an MPI job killed at a third resumes under MPI to the same bytes", "[
         CHECK(after.find(line) != std::string::npos);
 }
 
-TEST_CASE("a rank that dies is named with its run, and --resume redoes that run",
-          "[mpi][resume]") {
+TEST_CASE("a rank that dies is named with its run, and --resume redoes that run", "[mpi][resume]") {
     Reference ref;
     const auto dir = ref.tmp / "rank-died";
     const pid_t job =
@@ -226,25 +225,31 @@ TEST_CASE("a rank that dies is named with its run, and --resume redoes that run"
     int status = 0;
     REQUIRE(waitpid(job, &status, 0) == job);
     CHECK(!(WIFEXITED(status) && WEXITSTATUS(status) == 0));  // the job did not end well
-    kill(-job, SIGKILL);  // nothing of it left
+    kill(-job, SIGKILL);                                      // nothing of it left
+    const auto before = results::read_jsonl(dir / "runs.jsonl");
 
-    const auto resumed = run_mpi(
-        2, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "--resume"});
+    const auto resumed =
+        run_mpi(2, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "--resume"});
     INFO(resumed.text);
     REQUIRE(resumed.status == 0);
-    CHECK_THAT(resumed.text,
-               Catch::Contains(fmt::format("run {} (", its_run)) &&
-                   Catch::Contains(fmt::format("on rank 2 (")) &&
-                   Catch::Contains(fmt::format("pid {})", victim)));
+    CHECK_THAT(resumed.text, Catch::Contains("stopped with"));
+    // The run it was seen running is named with its rank, unless it finished in the moment
+    // between the look and the kill.
+    bool finished = false;
+    for (const auto& r : before.records)
+        finished |= r["index"].get<std::size_t>() == its_run;
+    if (!finished)
+        CHECK_THAT(resumed.text, Catch::Contains(fmt::format("run {} (", its_run)) &&
+                                     Catch::Contains("on rank 2 (") &&
+                                     Catch::Contains(fmt::format(", pid {})", victim)));
     check_same_results(ref.one, dir);
 }
 
-TEST_CASE("under mpirun: --shard, a locked directory and a bad file are refused once",
-          "[mpi]") {
+TEST_CASE("under mpirun: --shard, a locked directory and a bad file are refused once", "[mpi]") {
     Reference ref;
     const auto dir = ref.tmp / "refused";
-    const auto shard = run_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--shard",
-                                   "1/3"});
+    const auto shard =
+        run_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--shard", "1/3"});
     CHECK(shard.status != 0);
     CHECK_THAT(shard.text, Catch::Contains("--shard 1/3 cannot be used under mpirun"));
     CHECK_FALSE(std::filesystem::exists(dir));
@@ -252,8 +257,8 @@ TEST_CASE("under mpirun: --shard, a locked directory and a bad file are refused 
     {
         const DirectoryLock busy(ref.one);
         const std::string before = read_text(ref.one / "runs.jsonl");
-        const auto locked = run_mpi(2, {"run", ref.file.string(), "--out", ref.one.string(),
-                                        "--resume", "-q"});
+        const auto locked =
+            run_mpi(2, {"run", ref.file.string(), "--out", ref.one.string(), "--resume", "-q"});
         CHECK(locked.status != 0);
         CHECK_THAT(locked.text, Catch::Contains("is being written by another starling job"));
         CHECK(read_text(ref.one / "runs.jsonl") == before);

@@ -73,10 +73,9 @@ struct ShardedRun {
         for (int i = 1; i <= 3; ++i) {
             shards.push_back(tmp / ("shard-" + std::to_string(i)));
             // The shards on different thread counts: the numbers must not care.
-            const auto out = run_starling({"run", file.string(), "--shard",
-                                           std::to_string(i) + "/3", "--out",
-                                           shards.back().string(), "--threads",
-                                           std::to_string(i % 2 + 1), "--quiet"});
+            const auto out = run_starling(
+                {"run", file.string(), "--shard", std::to_string(i) + "/3", "--out",
+                 shards.back().string(), "--threads", std::to_string(i % 2 + 1), "--quiet"});
             INFO(out.text);
             REQUIRE(out.status == 0);
         }
@@ -203,8 +202,8 @@ TEST_CASE("merge refuses what cannot be joined, names it, and writes nothing",
         text.replace(text.find("seed: 11"), 8, "seed: 12");
         testing::write_text(other_file, text);
         const auto other = s.tmp / "other-2";
-        REQUIRE(run_starling({"run", other_file.string(), "--shard", "2/3", "--out",
-                              other.string(), "--quiet"})
+        REQUIRE(run_starling({"run", other_file.string(), "--shard", "2/3", "--out", other.string(),
+                              "--quiet"})
                     .status == 0);
         CHECK_THAT(refused({s.shards[0], other, s.shards[2]}),
                    Catch::Contains(other.string()) && Catch::Contains("different experiments") &&
@@ -212,8 +211,8 @@ TEST_CASE("merge refuses what cannot be joined, names it, and writes nothing",
     }
     SECTION("shards of another split") {
         const auto half = s.tmp / "half-1";
-        REQUIRE(run_starling({"run", s.file.string(), "--shard", "1/2", "--out", half.string(),
-                              "--quiet"})
+        REQUIRE(run_starling(
+                    {"run", s.file.string(), "--shard", "1/2", "--out", half.string(), "--quiet"})
                     .status == 0);
         CHECK_THAT(refused({s.shards[0], half}),
                    Catch::Contains("shard 1/2") && Catch::Contains("shard 1/3"));
@@ -246,9 +245,9 @@ TEST_CASE("merge refuses what cannot be joined, names it, and writes nothing",
         std::string text = read_text(short_one / "runs.jsonl");
         text.erase(0, text.find('\n') + 1);  // run 2, the first of shard 3
         testing::write_text(short_one / "runs.jsonl", text);
-        CHECK_THAT(refused({s.shards[0], s.shards[1], short_one}),
-                   Catch::Contains("lacks 1 of its 5 runs (index 2)") &&
-                       Catch::Contains("--shard 3/3"));
+        CHECK_THAT(
+            refused({s.shards[0], s.shards[1], short_one}),
+            Catch::Contains("lacks 1 of its 5 runs (index 2)") && Catch::Contains("--shard 3/3"));
     }
     SECTION("a directory that is not a shard") {
         CHECK_THAT(refused({s.shards[0], s.reference, s.shards[2]}),
@@ -256,10 +255,10 @@ TEST_CASE("merge refuses what cannot be joined, names it, and writes nothing",
     }
     SECTION("a shard a job is writing") {
         const DirectoryLock busy(s.shards[1]);
-        CHECK_THAT(refused(s.shards), Catch::Contains(s.shards[1].string() +
-                                                      " is being written by another starling "
-                                                      "job") &&
-                                          Catch::Contains("pid " + std::to_string(::getpid())));
+        CHECK_THAT(refused(s.shards),
+                   Catch::Contains(s.shards[1].string() + " is being written by another starling "
+                                                          "job") &&
+                       Catch::Contains("pid " + std::to_string(::getpid())));
     }
 }
 
@@ -270,8 +269,8 @@ TEST_CASE("bad --shard values and --shard on the wrong directory touch nothing",
     testing::write_text(file, experiment);
     const auto out = tmp / "out";
     for (const std::string bad : {"0/3", "4/3", "a/b"}) {
-        const auto result = run_starling({"run", file.string(), "--shard", bad, "--out",
-                                          out.string(), "--quiet"});
+        const auto result =
+            run_starling({"run", file.string(), "--shard", bad, "--out", out.string(), "--quiet"});
         CHECK(result.status == 1);
         CHECK_THAT(result.text, Catch::Contains("--shard '" + bad + "'"));
         CHECK_FALSE(std::filesystem::exists(out));
@@ -323,8 +322,8 @@ TEST_CASE("a results directory another job is writing is refused, naming that jo
         CHECK(read_text(out / "manifest.json") == manifest);
     }
     // Once the job is gone, its lock goes with it.
-    CHECK(run_starling({"run", file.string(), "--out", out.string(), "--shard", "1/2",
-                        "--resume", "-q"})
+    CHECK(run_starling(
+              {"run", file.string(), "--out", out.string(), "--shard", "1/2", "--resume", "-q"})
               .status == 0);
 }
 
@@ -332,11 +331,11 @@ TEST_CASE("runs.jsonl ends in index order whatever the threads", "[experiments][
     testing::TemporaryDirectory tmp;
     const auto file = tmp / "shard-test.yaml";
     testing::write_text(file, experiment);
-    REQUIRE(run_starling({"run", file.string(), "--out", (tmp / "one").string(), "--threads",
-                          "1", "-q"})
+    REQUIRE(run_starling(
+                {"run", file.string(), "--out", (tmp / "one").string(), "--threads", "1", "-q"})
                 .status == 0);
-    REQUIRE(run_starling({"run", file.string(), "--out", (tmp / "four").string(), "--threads",
-                          "4", "-q"})
+    REQUIRE(run_starling(
+                {"run", file.string(), "--out", (tmp / "four").string(), "--threads", "4", "-q"})
                 .status == 0);
     CHECK(jsonl_without_timing(read_text(tmp / "one" / "runs.jsonl")) ==
           jsonl_without_timing(read_text(tmp / "four" / "runs.jsonl")));

@@ -52,7 +52,7 @@ struct RunnerOutcome {
     std::size_t runs_done_before = 0;  // found finished in the directory (--resume)
     std::size_t runs_done_now = 0;
     bool dropped_torn_line = false;  // --resume found and dropped a torn last line
-    std::string interrupted;  // what an MPI session before left in progress ("" for nothing)
+    std::string interrupted;         // what an MPI session before left in progress ("" for nothing)
     double wall_seconds = 0.0;
 };
 

@@ -79,8 +79,7 @@ class Coordinator {
           peers_(std::move(peers)),
           pending_(directory.pending().begin(), directory.pending().end()),
           threads_(threads),
-          progress_(options.log, options.progress,
-                    matrix.specs().size(), directory.done_before()),
+          progress_(options.log, options.progress, matrix.specs().size(), directory.done_before()),
           started_(utc_now()) {}
 
     // Returns the first failure ("" for none) once every rank has stopped.
@@ -109,6 +108,25 @@ class Coordinator {
             run_pool(matrix_, threads_, pool);
             local_done = true;
         });
+        try {
+            serve(local_done);
+        } catch (...) {
+            {
+                std::lock_guard lock(mutex_);
+                if (error_.empty()) error_ = "rank 0 stopped";  // hand out nothing more
+            }
+            local.join();
+            throw;
+        }
+        local.join();
+        progress_.finish();
+        done_now = done_now_;
+        return error_;
+    }
+
+  private:
+    // Answers the other ranks until every one has said goodbye and the local threads are done.
+    void serve(const std::atomic<bool>& local_done) {
         auto pause = std::chrono::microseconds(100);
         while (true) {
             {
@@ -131,36 +149,31 @@ class Coordinator {
             std::lock_guard lock(mutex_);
             Peer& peer = peers_.at(std::size_t(from));
             switch (status.MPI_TAG) {
-            case request: {
-                const auto spec = take();
-                std::int64_t index = spec ? std::int64_t(spec->index) : -1;
-                if (spec) {
-                    peer.runs.insert(spec->index);
-                    write_ranks();
+                case request: {
+                    const auto spec = take();
+                    std::int64_t index = spec ? std::int64_t(spec->index) : -1;
+                    if (spec) {
+                        peer.runs.insert(spec->index);
+                        write_ranks();
+                    }
+                    MPI_Send(&index, 1, MPI_INT64_T, from, assign, MPI_COMM_WORLD);
+                    break;
                 }
-                MPI_Send(&index, 1, MPI_INT64_T, from, assign, MPI_COMM_WORLD);
-                break;
-            }
-            case result:
-                finished(std::size_t(from), index_of(bytes), bytes.substr(8));
-                break;
-            case failure:
-                fail(std::size_t(from), index_of(bytes), bytes.substr(8));
-                break;
-            case goodbye:
-                peer.gone = true;
-                break;
-            default:
-                break;
+                case result:
+                    finished(std::size_t(from), index_of(bytes), bytes.substr(8));
+                    break;
+                case failure:
+                    fail(std::size_t(from), index_of(bytes), bytes.substr(8));
+                    break;
+                case goodbye:
+                    peer.gone = true;
+                    break;
+                default:
+                    break;
             }
         }
-        local.join();
-        progress_.finish();
-        done_now = done_now_;
-        return error_;
     }
 
-  private:
     // Under mutex_: the next run to hand out, or nothing (none left, or a run failed).
     std::optional<RunSpec> take() {
         if (!error_.empty() || pending_.empty()) return std::nullopt;
@@ -197,9 +210,9 @@ class Coordinator {
                              {"host", peers_[r].host},
                              {"pid", peers_[r].pid},
                              {"runs", peers_[r].runs}});
-        results::write_file_atomically(directory_.directory() / ranks_file_name,
-                                       json{{"started", started_}, {"ranks", ranks}}.dump(1) +
-                                           "\n");
+        results::write_file_atomically(
+            directory_.directory() / ranks_file_name,
+            json{{"started", started_}, {"ranks", ranks}}.dump(1) + "\n");
     }
 
     const RunMatrix& matrix_;
@@ -248,49 +261,57 @@ std::size_t work(const RunMatrix& matrix, std::size_t threads) {
         run_pool(matrix, threads, pool);
     });
 
+    const auto close = [&] {
+        {
+            std::lock_guard lock(mutex);
+            closed = true;
+            work_ready.notify_all();
+        }
+        pool_thread.join();
+    };
     std::size_t in_flight = 0, done = 0;
     bool stopped = false;
-    while (true) {
-        while (!stopped && in_flight < threads) {
-            MPI_Send(nullptr, 0, MPI_BYTE, 0, request, MPI_COMM_WORLD);
-            std::int64_t index = -1;
-            MPI_Recv(&index, 1, MPI_INT64_T, 0, assign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-            if (index < 0) {
-                stopped = true;
-                break;
-            }
-            std::lock_guard lock(mutex);
-            queue.push_back(matrix.specs().at(std::size_t(index)));
-            ++in_flight;
-            work_ready.notify_one();
-        }
-        if (in_flight == 0) break;
-        std::deque<Outgoing> sending;
-        {
-            std::unique_lock lock(mutex);
-            sent_ready.wait(lock, [&] { return !outbox.empty(); });
-            sending.swap(outbox);
-        }
-        for (const Outgoing& out : sending) {
-            send_bytes(out.bytes, out.tag);
-            --in_flight;
-            if (out.tag == result) ++done;
-            if (out.tag == failure) {
-                // No more runs here; those given but not started are simply not done (rank 0
-                // stops handing out runs, and --resume does them).
-                stopped = true;
+    try {
+        while (true) {
+            while (!stopped && in_flight < threads) {
+                MPI_Send(nullptr, 0, MPI_BYTE, 0, request, MPI_COMM_WORLD);
+                std::int64_t index = -1;
+                MPI_Recv(&index, 1, MPI_INT64_T, 0, assign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+                if (index < 0) {
+                    stopped = true;
+                    break;
+                }
                 std::lock_guard lock(mutex);
-                in_flight -= queue.size();
-                queue.clear();
+                queue.push_back(matrix.specs().at(std::size_t(index)));
+                ++in_flight;
+                work_ready.notify_one();
+            }
+            if (in_flight == 0) break;
+            std::deque<Outgoing> sending;
+            {
+                std::unique_lock lock(mutex);
+                sent_ready.wait(lock, [&] { return !outbox.empty(); });
+                sending.swap(outbox);
+            }
+            for (const Outgoing& out : sending) {
+                send_bytes(out.bytes, out.tag);
+                --in_flight;
+                if (out.tag == result) ++done;
+                if (out.tag == failure) {
+                    // No more runs here; those given but not started are simply not done (rank 0
+                    // stops handing out runs, and --resume does them).
+                    stopped = true;
+                    std::lock_guard lock(mutex);
+                    in_flight -= queue.size();
+                    queue.clear();
+                }
             }
         }
+    } catch (...) {
+        close();
+        throw;
     }
-    {
-        std::lock_guard lock(mutex);
-        closed = true;
-        work_ready.notify_all();
-    }
-    pool_thread.join();
+    close();
     MPI_Send(nullptr, 0, MPI_BYTE, 0, goodbye, MPI_COMM_WORLD);
     return done;
 }
@@ -319,10 +340,10 @@ RunnerOutcome run_experiment(const Experiment& experiment, const Registry& regis
     const std::string rank0 = session.broadcast(comparable.dump());
     if (comparable.dump() != rank0) {
         const json patch = json::diff(json::parse(rank0), comparable);
-        error = fmt::format("it read another experiment from {} than rank 0 (they differ at "
-                            "{}); every rank must see the same file",
-                            experiment.file.string(),
-                            patch.empty() ? "/" : patch.front().value("path", "/"));
+        error = fmt::format(
+            "it read another experiment from {} than rank 0 (they differ at "
+            "{}); every rank must see the same file",
+            experiment.file.string(), patch.empty() ? "/" : patch.front().value("path", "/"));
     }
     if (const auto agreed = session.agree(error); !agreed.empty()) throw Error(agreed);
 
@@ -346,8 +367,8 @@ RunnerOutcome run_experiment(const Experiment& experiment, const Registry& regis
     for (int r = 0; r < session.size(); ++r) {
         const std::string entry(names.data() + std::size_t(r) * 256);
         const auto newline = entry.find('\n');
-        peers.push_back({entry.substr(0, newline), std::stol(entry.substr(newline + 1)), {},
-                         r == 0});
+        peers.push_back(
+            {entry.substr(0, newline), std::stol(entry.substr(newline + 1)), {}, r == 0});
     }
 
     RunnerOutcome outcome;
@@ -359,8 +380,8 @@ RunnerOutcome run_experiment(const Experiment& experiment, const Registry& regis
         outcome.interrupted = directory->interrupted();
         if (options.log && !outcome.interrupted.empty())
             *options.log << "starling run: " << outcome.interrupted << "\n";
-        const std::size_t manifest_threads = runner_threads(options.threads,
-                                                            directory->pending().size());
+        const std::size_t manifest_threads =
+            runner_threads(options.threads, directory->pending().size());
         directory->start(manifest_threads);
         try {
             Coordinator coordinator(*matrix, *directory, std::move(peers), threads, options);

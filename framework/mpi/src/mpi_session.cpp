@@ -67,26 +67,28 @@ std::string Session::agree(const std::string& error) const {
         total += lengths[std::size_t(r)];
     }
     std::string all(std::size_t(rank_ == 0 ? total : 0), '\0');
-    MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(),
-                MPI_CHAR, 0, MPI_COMM_WORLD);
+    MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR,
+                0, MPI_COMM_WORLD);
     std::string answer;
     if (rank_ == 0) {
         std::map<std::string, std::vector<std::string>> ranks_by_error;  // error -> "rank R (host)"
         std::vector<std::string> order;
         for (int r = 0; r < size_; ++r) {
             if (lengths[std::size_t(r)] == 0) continue;
-            const std::string entry =
-                all.substr(std::size_t(offsets[std::size_t(r)]), std::size_t(lengths[std::size_t(r)]));
+            const std::string entry = all.substr(std::size_t(offsets[std::size_t(r)]),
+                                                 std::size_t(lengths[std::size_t(r)]));
             const auto newline = entry.find('\n');
             const std::string text = entry.substr(newline + 1);
             if (!ranks_by_error.count(text)) order.push_back(text);
-            ranks_by_error[text].push_back(fmt::format("rank {} ({})", r, entry.substr(0, newline)));
+            ranks_by_error[text].push_back(
+                fmt::format("rank {} ({})", r, entry.substr(0, newline)));
         }
         if (order.size() == 1) {
             const auto& ranks = ranks_by_error[order.front()];
             const bool everywhere = int(ranks.size()) == size_;
             const bool rank0_only = ranks.size() == 1 && lengths[0] > 0;
-            answer = everywhere || rank0_only ? order.front() : ranks.front() + ": " + order.front();
+            answer =
+                everywhere || rank0_only ? order.front() : ranks.front() + ": " + order.front();
         } else {
             for (const auto& text : order) {
                 if (!answer.empty()) answer += "; ";
