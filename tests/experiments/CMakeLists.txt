@@ -8,7 +8,8 @@ starling_add_test(NAME experiments_tests
 add_dependencies(experiments_tests starling)
 # mpirun -n K starling run: built when the executable has the MPI runner (framework/mpi).
 if(TARGET starling_mpi)
-  starling_add_test(NAME mpi_tests SOURCES mpi_test.cpp LIBRARIES starling::framework)
+  starling_add_test(NAME mpi_tests SOURCES mpi_test.cpp
+                    LIBRARIES starling::framework starling::algorithms yaml-cpp)
   target_compile_definitions(mpi_tests PRIVATE MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
   add_dependencies(mpi_tests starling)
 endif()

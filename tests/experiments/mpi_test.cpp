@@ -67,8 +67,10 @@ std::vector<std::string> mpirun(int ranks) {
 
 std::string command_line(const std::vector<std::string>& words) {
     std::string line;
-    for (const auto& w : words)
-        line += (line.empty() ? "" : " ") + quoted(w);
+    for (const auto& w : words) {
+        if (!line.empty()) line += ' ';
+        line += quoted(w);
+    }
     return line;
 }
 
@@ -78,7 +80,7 @@ testing::CommandOutput run_mpi(int ranks, const std::vector<std::string>& args) 
     return run_command(command_line(words));
 }
 
-// Starts mpirun in its own process group, output discarded; returns its pid (= the group).
+// Starts mpirun, output discarded; returns its pid.
 pid_t spawn_mpi(int ranks, const std::vector<std::string>& args) {
     auto words = mpirun(ranks);
     words.insert(words.end(), args.begin(), args.end());
@@ -90,14 +92,9 @@ pid_t spawn_mpi(int ranks, const std::vector<std::string>& args) {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-    posix_spawnattr_t attributes;
-    posix_spawnattr_init(&attributes);
-    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
-    posix_spawnattr_setpgroup(&attributes, 0);
     pid_t pid = 0;
-    const int rc = posix_spawn(&pid, words[0].c_str(), &actions, &attributes, argv.data(), environ);
+    const int rc = posix_spawn(&pid, words[0].c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attributes);
     REQUIRE(rc == 0);
     return pid;
 }
@@ -148,12 +145,12 @@ TEST_CASE("starling --version says MPI is built in", "[mpi]") {
 TEST_CASE("mpirun -n K writes the bytes of one thread, for K = 1, 2, 3", "[mpi]") {
     Reference ref;
     for (int ranks : {1, 2, 3}) {
-        const auto dir = ref.tmp / ("ranks-" + std::to_string(ranks));
+        const auto dir = ref.tmp / fmt::format("ranks-{}", ranks);
         const auto out =
             run_mpi(ranks, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1"});
         INFO("ranks: " << ranks << "\n" << out.text);
         REQUIRE(out.status == 0);
-        CHECK_THAT(out.text, Catch::Contains(std::to_string(ranks) + " MPI ranks x 1 threads"));
+        CHECK_THAT(out.text, Catch::Contains(fmt::format("{} MPI ranks x 1 threads", ranks)));
         check_same_results(ref.one, dir);
     }
     // Two threads per rank change nothing but the manifest's thread count.
@@ -174,7 +171,13 @@ TEST_CASE("an MPI job killed at a third resumes under MPI to the same bytes", "[
     const pid_t job =
         spawn_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "-q"});
     wait_for_lines(dir / "runs.jsonl", total_runs / 3);
-    REQUIRE(kill(-job, SIGKILL) == 0);  // mpirun and every rank
+    // Every process of the job at once, as a crashed node or a hard kill would: each rank
+    // (ranks.json names their pids) and mpirun.
+    const auto ranks = results::read_json_file(dir / ranks_file_name);
+    REQUIRE(ranks["ranks"].size() == 3);
+    for (const auto& r : ranks["ranks"])
+        CHECK(kill(pid_t(r["pid"].get<long>()), SIGKILL) == 0);
+    CHECK(kill(job, SIGKILL) == 0);
     int status = 0;
     REQUIRE(waitpid(job, &status, 0) == job);
     REQUIRE(WIFSIGNALED(status));
@@ -225,7 +228,6 @@ TEST_CASE("a rank that dies is named with its run, and --resume redoes that run"
     int status = 0;
     REQUIRE(waitpid(job, &status, 0) == job);
     CHECK(!(WIFEXITED(status) && WEXITSTATUS(status) == 0));  // the job did not end well
-    kill(-job, SIGKILL);                                      // nothing of it left
     const auto before = results::read_jsonl(dir / "runs.jsonl");
 
     const auto resumed =

@@ -10,6 +10,7 @@
 #include "starling/results_directory.hpp"
 #include "starling/shard.hpp"
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include <set>
@@ -71,11 +72,10 @@ struct ShardedRun {
             {"run", file.string(), "--out", reference.string(), "--threads", "1", "--quiet"});
         REQUIRE(one.status == 0);
         for (int i = 1; i <= 3; ++i) {
-            shards.push_back(tmp / ("shard-" + std::to_string(i)));
-            // The shards on different thread counts: the numbers must not care.
-            const auto out = run_starling(
-                {"run", file.string(), "--shard", std::to_string(i) + "/3", "--out",
-                 shards.back().string(), "--threads", std::to_string(i % 2 + 1), "--quiet"});
+            shards.push_back(tmp / fmt::format("shard-{}", i));
+            const auto out =
+                run_starling({"run", file.string(), "--shard", fmt::format("{}/3", i), "--out",
+                              shards.back().string(), "--threads", "1", "--quiet"});
             INFO(out.text);
             REQUIRE(out.status == 0);
         }
@@ -100,7 +100,7 @@ struct ShardedRun {
 
 }  // namespace
 
-TEST_CASE("--shard I/N is read strictly", "[experiments][shard]") {
+TEST_CASE("shard values I/N are read strictly", "[experiments][shard]") {
     CHECK(parse_shard("1/3") == Shard{1, 3});
     CHECK(parse_shard("3/3") == Shard{3, 3});
     CHECK(parse_shard("1/1") == Shard{1, 1});
@@ -155,6 +155,13 @@ TEST_CASE("three shards merged are the directory of one run on one thread",
             CHECK(seen.insert(r["index"].get<std::uint64_t>()).second);
     }
     CHECK(seen.size() == total_runs);
+    // A shard on two threads is the same shard.
+    const auto two = s.tmp / "shard-1-two-threads";
+    REQUIRE(run_starling({"run", s.file.string(), "--shard", "1/3", "--out", two.string(),
+                          "--threads", "2", "-q"})
+                .status == 0);
+    CHECK(jsonl_without_timing(read_text(two / "runs.jsonl")) ==
+          jsonl_without_timing(read_text(s.shards[0] / "runs.jsonl")));
 
     const auto merged = s.tmp / "merged";
     const auto out = run_starling(s.merge_args({s.shards[2], s.shards[0], s.shards[1]}, merged));
@@ -251,19 +258,18 @@ TEST_CASE("merge refuses what cannot be joined, names it, and writes nothing",
     }
     SECTION("a directory that is not a shard") {
         CHECK_THAT(refused({s.shards[0], s.reference, s.shards[2]}),
-                   Catch::Contains(s.reference.string() + " is not a shard"));
+                   Catch::Contains(fmt::format("{} is not a shard", s.reference.string())));
     }
     SECTION("a shard a job is writing") {
         const DirectoryLock busy(s.shards[1]);
         CHECK_THAT(refused(s.shards),
-                   Catch::Contains(s.shards[1].string() + " is being written by another starling "
-                                                          "job") &&
-                       Catch::Contains("pid " + std::to_string(::getpid())));
+                   Catch::Contains(fmt::format("{} is being written by another starling job",
+                                               s.shards[1].string())) &&
+                       Catch::Contains(fmt::format("pid {}", ::getpid())));
     }
 }
 
-TEST_CASE("bad --shard values and --shard on the wrong directory touch nothing",
-          "[experiments][shard]") {
+TEST_CASE("bad shard values and a shard resumed as another touch nothing", "[experiments][shard]") {
     testing::TemporaryDirectory tmp;
     const auto file = tmp / "shard-test.yaml";
     testing::write_text(file, experiment);
@@ -272,7 +278,7 @@ TEST_CASE("bad --shard values and --shard on the wrong directory touch nothing",
         const auto result =
             run_starling({"run", file.string(), "--shard", bad, "--out", out.string(), "--quiet"});
         CHECK(result.status == 1);
-        CHECK_THAT(result.text, Catch::Contains("--shard '" + bad + "'"));
+        CHECK_THAT(result.text, Catch::Contains(fmt::format("--shard '{}'", bad)));
         CHECK_FALSE(std::filesystem::exists(out));
     }
 
@@ -314,9 +320,9 @@ TEST_CASE("a results directory another job is writing is refused, naming that jo
             const auto result = run_starling(args);
             CHECK(result.status == 1);
             CHECK_THAT(result.text,
-                       Catch::Contains(out.string() + " is being written by another starling "
-                                                      "job") &&
-                           Catch::Contains("pid " + std::to_string(::getpid())));
+                       Catch::Contains(fmt::format("{} is being written by another starling job",
+                                                   out.string())) &&
+                           Catch::Contains(fmt::format("pid {}", ::getpid())));
         }
         CHECK(read_text(out / "runs.jsonl") == before);
         CHECK(read_text(out / "manifest.json") == manifest);

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <mpi.h>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <mutex>
@@ -60,6 +62,27 @@ std::string receive_bytes(const MPI_Status& probed) {
     MPI_Recv(bytes.data(), count, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
     return bytes;
+}
+
+// What rank 0 says when it is stopped by SIGTERM: mpirun sends it to every rank when one dies,
+// as Slurm does at a job's time limit. Made before the signal can come; the handler only writes
+// it and lets the signal do what it would have done.
+std::string stopped_message;
+
+extern "C" void on_terminate(int signal_number) {
+    const ssize_t ignored = ::write(STDERR_FILENO, stopped_message.data(), stopped_message.size());
+    (void)ignored;
+    ::signal(signal_number, SIG_DFL);
+    ::raise(signal_number);
+}
+
+void say_why_when_stopped(const std::filesystem::path& dir) {
+    stopped_message = fmt::format(
+        "starling run: rank 0 stopped by SIGTERM (the job was cancelled or reached its time "
+        "limit, or another rank died: see mpirun's message); the finished runs are in {}, and "
+        "{} lists the runs that were in progress; continue with --resume\n",
+        dir.string(), (dir / ranks_file_name).string());
+    ::signal(SIGTERM, on_terminate);
 }
 
 struct Peer {
@@ -364,11 +387,13 @@ RunnerOutcome run_experiment(const Experiment& experiment, const Registry& regis
     std::vector<char> mine(256, '\0');
     std::memcpy(mine.data(), me.data(), std::min<std::size_t>(me.size(), 255));
     MPI_Gather(mine.data(), 256, MPI_CHAR, names.data(), 256, MPI_CHAR, 0, MPI_COMM_WORLD);
-    for (int r = 0; r < session.size(); ++r) {
+    for (int r = 0; root && r < session.size(); ++r) {
         const std::string entry(names.data() + std::size_t(r) * 256);
         const auto newline = entry.find('\n');
-        peers.push_back(
-            {entry.substr(0, newline), std::stol(entry.substr(newline + 1)), {}, r == 0});
+        peers.push_back({entry.substr(0, newline),
+                         std::strtol(entry.c_str() + newline + 1, nullptr, 10),
+                         {},
+                         r == 0});
     }
 
     RunnerOutcome outcome;
@@ -382,10 +407,12 @@ RunnerOutcome run_experiment(const Experiment& experiment, const Registry& regis
             *options.log << "starling run: " << outcome.interrupted << "\n";
         const std::size_t manifest_threads =
             runner_threads(options.threads, directory->pending().size());
-        directory->start(manifest_threads);
         try {
+            directory->start(manifest_threads);
+            say_why_when_stopped(directory->directory());
             Coordinator coordinator(*matrix, *directory, std::move(peers), threads, options);
             error = coordinator.run(outcome.runs_done_now);
+            ::signal(SIGTERM, SIG_DFL);
             if (error.empty()) directory->finish(manifest_threads);
         } catch (const std::exception& e) {
             // Rank 0 cannot go on (a disk that is full, a rank that broke the protocol), and the

@@ -17,7 +17,7 @@ std::string library_version() {
     int length = 0;
     MPI_Get_library_version(text, &length);  // allowed before MPI_Init
     std::string version(text, std::size_t(length));
-    const auto end = version.find_first_of("\r\n");
+    const auto end = version.find_first_of(",\r\n");  // "Open MPI v4.1.4, package: ..."
     if (end != std::string::npos) version.resize(end);
     while (!version.empty() && (version.back() == ',' || version.back() == ' '))
         version.pop_back();

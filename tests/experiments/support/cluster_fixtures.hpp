@@ -44,8 +44,10 @@ inline std::string quoted(const std::string& word) {
 // `starling ARGS...` (the executable under test).
 inline CommandOutput run_starling(const std::vector<std::string>& args) {
     std::string command = quoted(STARLING_EXECUTABLE);
-    for (const auto& a : args)
-        command += " " + quoted(a);
+    for (const auto& a : args) {
+        command += ' ';
+        command += quoted(a);
+    }
     return run_command(command);
 }
 
