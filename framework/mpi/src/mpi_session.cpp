@@ -6,8 +6,11 @@
 #include <fmt/ranges.h>
 #include <mpi.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <map>
+#include <thread>
 #include <vector>
 
 namespace starling::mpi {
@@ -46,11 +49,32 @@ Session::~Session() {
     MPI_Finalize();
 }
 
+namespace {
+
+// Waits for a request without the busy polling of a blocking MPI call: a rank that waits for
+// the others (for the last runs of a job, say) leaves its core to the ranks still running.
+void wait_quietly(MPI_Request& request) {
+    auto pause = std::chrono::microseconds(50);
+    for (int done = 0;;) {
+        MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+        if (done) return;
+        std::this_thread::sleep_for(pause);
+        pause = std::min(pause * 2, std::chrono::microseconds(5000));
+    }
+}
+
+}  // namespace
+
 std::string Session::broadcast(const std::string& text) const {
     unsigned long long length = text.size();
-    MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+    MPI_Request request;
+    MPI_Ibcast(&length, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD, &request);
+    wait_quietly(request);
     std::string received = rank_ == 0 ? text : std::string(std::size_t(length), '\0');
-    if (length > 0) MPI_Bcast(received.data(), int(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+    if (length > 0) {
+        MPI_Ibcast(received.data(), int(length), MPI_CHAR, 0, MPI_COMM_WORLD, &request);
+        wait_quietly(request);
+    }
     return received;
 }
 
