@@ -315,6 +315,7 @@ void ResultsDirectory::finish(std::size_t threads) {
                                    manifest(threads, utc_now()).dump(2) + "\n");
     std::error_code ignored;
     fs::remove(dir_ / ranks_file_name, ignored);
+    fs::remove(dir_ / (std::string(ranks_file_name) + ".tmp"), ignored);  // from a kill
 }
 
 }  // namespace starling
