@@ -54,12 +54,6 @@ struct ShardInput {
     results::JsonlContents runs;
 };
 
-std::string first_difference(const json& a, const json& b) {
-    const json patch = json::diff(a, b);
-    if (patch.empty()) return "";
-    return patch.front().value("path", std::string("/"));
-}
-
 std::string resume_hint(const ShardInput& in) {
     return fmt::format("finish it with `starling run {} --shard {} --out {} --resume`",
                        in.manifest["experiment"].value("file", std::string("EXPERIMENT.yaml")),

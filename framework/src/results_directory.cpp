@@ -52,13 +52,6 @@ std::string describe_holder(const std::string& text) {
                        j.value("since", std::string("?")));
 }
 
-// The first place two JSON values differ, as a JSON pointer ("/algorithms/0/parameters/c1").
-std::string first_difference(const json& a, const json& b) {
-    const json patch = json::diff(a, b);
-    if (patch.empty()) return "";
-    return patch.front().value("path", std::string("/"));
-}
-
 // Whether dir holds nothing but (perhaps) its lock file.
 bool holds_nothing(const fs::path& dir) {
     for (const auto& entry : fs::directory_iterator(dir))
@@ -71,6 +64,12 @@ std::string shard_text(const std::optional<Shard>& shard) {
 }
 
 }  // namespace
+
+std::string first_difference(const json& a, const json& b) {
+    const json patch = json::diff(a, b);
+    if (patch.empty()) return "";
+    return patch.front().value("path", std::string("/"));
+}
 
 std::string utc_now() {
     const std::time_t now = std::time(nullptr);

@@ -48,6 +48,10 @@ inline constexpr const char* ranks_file_name = "ranks.json";
 // it is renamed over path: a kill or a power loss leaves the old file or the new one.
 void write_file_durably(const std::filesystem::path& path, const std::string& text);
 
+// The first place two JSON values differ, as a JSON pointer ("/algorithms/0/parameters/c1");
+// "" when they are equal. Names what differs between two experiments.
+std::string first_difference(const nlohmann::json& a, const nlohmann::json& b);
+
 // runs.jsonl's lines in index order; the lines themselves unchanged.
 std::string jsonl_in_index_order(const std::vector<nlohmann::json>& records,
                                  const std::vector<std::string>& lines);

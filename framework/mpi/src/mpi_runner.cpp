@@ -362,11 +362,10 @@ RunnerOutcome run_experiment(const Experiment& experiment, const Registry& regis
     const json comparable = results::comparable_experiment(to_json(experiment));
     const std::string rank0 = session.broadcast(comparable.dump());
     if (comparable.dump() != rank0) {
-        const json patch = json::diff(json::parse(rank0), comparable);
         error = fmt::format(
-            "it read another experiment from {} than rank 0 (they differ at "
-            "{}); every rank must see the same file",
-            experiment.file.string(), patch.empty() ? "/" : patch.front().value("path", "/"));
+            "it read another experiment from {} than rank 0 (they differ at {}); every rank "
+            "must see the same file",
+            experiment.file.string(), first_difference(json::parse(rank0), comparable));
     }
     if (const auto agreed = session.agree(error); !agreed.empty()) throw Error(agreed);
 
