@@ -349,3 +349,29 @@ TEST_CASE("runs.jsonl ends in index order whatever the threads", "[experiments][
     for (const auto& r : results::read_jsonl(tmp / "four" / "runs.jsonl").records)
         CHECK(r["index"].get<std::uint64_t>() == expected++);
 }
+
+TEST_CASE("more shards than runs: the empty shards merge too", "[experiments][shard][merge]") {
+    testing::TemporaryDirectory tmp;
+    const auto file = tmp / "two.yaml";
+    testing::write_text(file,
+                        "name: two\nruns: 2\ntermination: {iterations: 5}\n"
+                        "problems: [{name: sphere, dimension: 2}]\n"
+                        "algorithms: [{name: pso, population: 4}]\n");
+    REQUIRE(run_starling(
+                {"run", file.string(), "--out", (tmp / "one").string(), "--threads", "1", "-q"})
+                .status == 0);
+    std::vector<std::string> merge{"merge"};
+    for (int i = 1; i <= 3; ++i) {
+        const auto dir = tmp / fmt::format("part-{}", i);
+        REQUIRE(run_starling({"run", file.string(), "--shard", fmt::format("{}/3", i), "--out",
+                              dir.string(), "--threads", "1", "-q"})
+                    .status == 0);
+        merge.push_back(dir.string());
+    }
+    CHECK(results::read_jsonl(tmp / "part-3" / "runs.jsonl").records.empty());
+    merge.insert(merge.end(), {"--out", (tmp / "merged").string()});
+    const auto out = run_starling(merge);
+    INFO(out.text);
+    REQUIRE(out.status == 0);
+    check_same_results(tmp / "one", tmp / "merged");
+}
