@@ -5,6 +5,9 @@
 #include "starling/error.hpp"
 #include "starling/plugin_loader.hpp"
 #include "starling/version.hpp"
+#ifdef STARLING_HAVE_MPI
+#include "starling/mpi_session.hpp"
+#endif
 
 #include <fmt/format.h>
 #include <boost/program_options/errors.hpp>
@@ -67,7 +70,8 @@ void print_usage(const starling::Registry& registry) {
         "  list        list algorithms, problems and encodings with their parameters\n"
         "  run         run an experiment (problems x algorithms x runs) from YAML\n"
         "  stats       statistics and tables from a results directory\n"
-        "  report      figures and an HTML/Markdown report from a results directory\n",
+        "  report      figures and an HTML/Markdown report from a results directory\n"
+        "  merge       join the results directories of an experiment's shards (--shard I/N)\n",
         starling::version());
     for (const auto& [name, command] : registry.commands())
         fmt::print("  {:<11} {}\n", name, command.summary);
@@ -95,6 +99,11 @@ int main(int argc, char** argv) {
     }
     if (args[0] == "--version") {
         fmt::print("starling {} ({})\n", starling::version(), starling::git_commit());
+#ifdef STARLING_HAVE_MPI
+        fmt::print("MPI: {} (mpirun -n K starling run ...)\n", starling::mpi::library_version());
+#else
+        fmt::print("MPI: not built in (use --shard I/N and starling merge)\n");
+#endif
         return 0;
     }
     const std::string command = args[0];
@@ -110,6 +119,7 @@ int main(int argc, char** argv) {
         if (command == "run") return starling::cli::command_run(args, registry);
         if (command == "stats") return starling::cli::command_stats(args, registry);
         if (command == "report") return starling::cli::command_report(args, registry);
+        if (command == "merge") return starling::cli::command_merge(args, registry);
         if (const auto* entry = registry.find_command(command)) return entry->run(args, registry);
         std::cerr << "starling: unknown command '" << command << "'\n\n";
         print_usage(registry);
