@@ -89,7 +89,8 @@ TEST_CASE("the paper's table: Mean | Std | t-test per algorithm, the best mean i
     CHECK_THAT(
         md, Catch::Contains("| s1 | **12.0** | 1.6 | NA | 22.0 | 1.6 | D+ | 12.1 | 1.7 | N |\n"));
     CHECK_THAT(
-        md, Catch::Contains("| s2 | 54.0 | 3.2 | NA | **42.0** | 1.6 | D- | inf (1/5 infeasible) | violation "
+        md, Catch::Contains(
+                "| s2 | 54.0 | 3.2 | NA | **42.0** | 1.6 | D- | inf (1/5 infeasible) | violation "
                 "7.5 | NA |\n"));
 
     TableOptions latex = markdown;
