@@ -51,6 +51,9 @@ pybind11_add_module(starling_python MODULE NO_EXTRAS
 target_link_libraries(starling_python PRIVATE
   starling::framework starling::algorithms starling::problems starling_warnings)
 # From the installed package folder to the prefix's library folder (libstarling_framework).
+# GNUInstallDirs is included here too: the top level includes it after this folder, and on a
+# first configure CMAKE_INSTALL_LIBDIR would still be empty.
+include(GNUInstallDirs)
 file(RELATIVE_PATH package_to_lib /prefix/${STARLING_PYTHON_INSTALL_DIR}/starling
      /prefix/${CMAKE_INSTALL_LIBDIR})
 set_target_properties(starling_python PROPERTIES
