@@ -13,3 +13,9 @@ if(TARGET starling_mpi)
   target_compile_definitions(mpi_tests PRIVATE MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
   add_dependencies(mpi_tests starling)
 endif()
+# GCC 12 under -fsanitize=address,undefined -O2 reports a false -Wmaybe-uninitialized inside
+# libstdc++'s std::regex (the std::function of its NFA states), which these two tests use.
+if(STARLING_SANITIZE)
+  set_source_files_properties(shard_merge_test.cpp mpi_test.cpp
+                              PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
