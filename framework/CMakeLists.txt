@@ -15,6 +15,7 @@ add_library(starling_framework SHARED
   src/encoding.cpp
   src/run.cpp
   src/solve.cpp
+  src/memory_limits.cpp
   src/plugin_loader.cpp
   src/experiment.cpp
   src/runner.cpp

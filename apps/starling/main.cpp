@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 namespace {
 
@@ -118,6 +119,14 @@ int main(int argc, char** argv) {
         std::cerr << "starling " << command << ": " << e.what() << " (see starling " << command
                   << " --help)\n";
         return 2;
+    } catch (const std::bad_alloc&) {
+        // The last resort: sizes a user writes are checked before memory is taken, so this is
+        // a machine short of memory (or a limit set too low by the system).
+        std::cerr << "starling " << command
+                  << ": out of memory (the system refused an allocation); finished runs are kept "
+                     "in the results directory: free memory, use fewer --threads or a smaller "
+                     "population, then run again (with --resume for an experiment)\n";
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "starling " << command << ": " << e.what() << "\n";
         return 1;

@@ -1,6 +1,7 @@
 #include "starling/experiment.hpp"
 
 #include "starling/error.hpp"
+#include "starling/memory_limits.hpp"
 #include "starling/random.hpp"
 
 #include <fmt/format.h>
@@ -310,6 +311,14 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
         e.algorithms.push_back(std::move(setup));
     }
     ensure_unique_labels(labels, "algorithms", top);
+    // The run matrix is expanded in memory (and each run is a line of runs.jsonl).
+    const double matrix = double(e.runs) * double(e.problems.size()) * double(e.algorithms.size());
+    if (matrix > double(max_experiment_runs))
+        throw ConfigError(top.child("runs"),
+                          fmt::format("runs: {} x {} problems x {} algorithms is {:.4g} runs; an "
+                                      "experiment holds at most {} (split it into several)",
+                                      e.runs, e.problems.size(), e.algorithms.size(), matrix,
+                                      max_experiment_runs));
     e.statistics = parse_statistics(root["statistics"], top.child("statistics"), e.algorithms);
     return e;
 }

@@ -1,6 +1,7 @@
 #include "starling/runner.hpp"
 
 #include "starling/error.hpp"
+#include "starling/memory_limits.hpp"
 #include "starling/results.hpp"
 #include "starling/statistics.hpp"
 
@@ -14,6 +15,7 @@
 #include <ctime>
 #include <exception>
 #include <mutex>
+#include <new>
 #include <thread>
 
 namespace starling {
@@ -179,10 +181,16 @@ Components build_components(const Experiment& experiment, const Registry& regist
     for (std::size_t p = 0; p < prototypes.size(); ++p)
         for (std::size_t a = 0; a < experiment.algorithms.size(); ++a) {
             const AlgorithmSetup& setup = experiment.algorithms[a];
-            at_entry(fmt::format("algorithms[{}].encoding", a), [&] {
-                return make_encoding(registry, setup.encoding, setup.encoding_parameters,
-                                     prototypes[p]);
-            });
+            const AnyEncoding encoding =
+                at_entry(fmt::format("algorithms[{}].encoding", a), [&] {
+                    return make_encoding(registry, setup.encoding, setup.encoding_parameters,
+                                         prototypes[p]);
+                });
+            require_population_memory(
+                setup.parameters, encoding.genotype_dimension(), experiment.file.string(),
+                fmt::format("algorithms[{}].", a),
+                fmt::format("problem '{}' through encoding '{}'", experiment.problems[p].label,
+                            setup.encoding));
         }
     return built;
 }
@@ -263,7 +271,8 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
                                                            algorithm.encoding_parameters, *problem);
                 RunResult result =
                     solve(*problem, encoding, optimizers[spec.algorithm],
-                          run_termination(experiment, spec), spec.seed, {}, {}, algorithm.label);
+                          run_termination(experiment, spec), spec.seed, {}, {}, algorithm.label,
+                          experiment.trace_every);
                 std::string line;
                 if (appender)
                     line = results::run_record(experiment, spec, result, experiment.trace_every)
@@ -278,6 +287,16 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
                     ++outcome.runs_done_now;
                 }
                 progress.run_finished();
+            } catch (const std::bad_alloc&) {
+                std::lock_guard lock(mutex);
+                if (!first_error)
+                    first_error = std::make_exception_ptr(Error(fmt::format(
+                        "run {} ({} x {}, run {}, seed {}) ran out of memory (the system refused "
+                        "an allocation); the runs finished before it are kept: free memory or "
+                        "use fewer threads, then --resume",
+                        spec.index, experiment.problems[spec.problem].label,
+                        experiment.algorithms[spec.algorithm].label, spec.run, spec.seed)));
+                failed = true;
             } catch (const std::exception& e) {
                 std::lock_guard lock(mutex);
                 if (!first_error)

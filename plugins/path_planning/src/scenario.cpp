@@ -159,13 +159,14 @@ TerrainSpec parse_terrain(const YAML::Node& node, const Where& where, const fs::
     const std::string type = node["type"] ? text(node["type"], where.child("type")) : "";
     const Range positive{0.0, true};
     if (type == "dem") {
-        check_keys(node, {"type", "file", "nodata_height"}, where);
+        check_keys(node, {"type", "file", "nodata_height", "band"}, where);
         if (!node["file"]) throw ConfigError(where, "a 'dem' terrain needs 'file' (a GeoTIFF)");
         const fs::path file = text(node["file"], where.child("file"));
         t.kind = TerrainKind::dem;
         t.dem = (file.is_absolute() ? file : folder / file).lexically_normal();
         if (node["nodata_height"])
             t.nodata_height = real(node["nodata_height"], where.child("nodata_height"));
+        if (node["band"]) t.band = text(node["band"], where.child("band"));
     } else if (type == "synthetic") {
         check_keys(node,
                    {"type", "seed", "width", "depth", "resolution", "base", "relief", "origin"},
