@@ -20,7 +20,9 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <thread>
+#include <tuple>
 
 namespace starling::results {
 
@@ -264,6 +266,26 @@ void JsonlAppender::append(const std::string& line) {
     if (::fdatasync(fd_) != 0) throw Error(system_error("cannot flush", path_));
 }
 
+namespace {
+
+// Why a line is not a run record ("" when it is one): the rules of docs/results-format.md,
+// shared with tools/report/starling_report/results.py.
+std::string record_problem(const json& record) {
+    if (record.is_discarded()) return "not valid JSON";
+    if (!record.is_object()) return "not a JSON object";
+    for (const char* key : {"problem", "algorithm"})
+        if (!record.contains(key) || !record[key].is_string())
+            return fmt::format("has no string '{}'", key);
+    if (!record.contains("run") || !record["run"].is_number_unsigned())
+        return "has no whole number 'run' >= 0";
+    if (!record.contains("best_fitness") ||
+        !(record["best_fitness"].is_number() || record["best_fitness"].is_null()))
+        return "has no 'best_fitness' (a number or null)";
+    return "";
+}
+
+}  // namespace
+
 JsonlContents read_jsonl(const std::filesystem::path& path) {
     JsonlContents contents;
     if (!std::filesystem::exists(path)) return contents;
@@ -272,29 +294,45 @@ JsonlContents read_jsonl(const std::filesystem::path& path) {
     std::stringstream buffer;
     buffer << in.rdbuf();
     const std::string text = buffer.str();
+    const auto blank = [](std::string_view line) {
+        return line.find_first_not_of(" \t\r") == std::string_view::npos;
+    };
 
+    // (problem, algorithm, run) -> the line it was first on.
+    std::map<std::tuple<std::string, std::string, std::uint64_t>, std::size_t> seen;
     std::size_t start = 0, line_number = 0;
     while (start < text.size()) {
         ++line_number;
         const std::size_t end = text.find('\n', start);
         if (end == std::string::npos) {  // no newline: the write was cut short
-            contents.torn_tail = true;
+            if (!blank(std::string_view(text).substr(start))) contents.torn_tail = true;
             break;
         }
-        const std::string line = text.substr(start, end - start);
-        const bool last = end + 1 >= text.size();
-        if (line.find_first_not_of(" \t\r") != std::string::npos) {
+        const std::string_view line = std::string_view(text).substr(start, end - start);
+        if (!blank(line)) {
             json record = json::parse(line, nullptr, false);
-            if (record.is_discarded() || !record.is_object()) {
-                if (last) {
+            const std::string problem = record_problem(record);
+            if (!problem.empty()) {
+                const bool last = blank(std::string_view(text).substr(end + 1));
+                if (last) {  // a complete but invalid last line: torn as well
                     contents.torn_tail = true;
                     break;
                 }
-                throw Error(
-                    fmt::format("{}: line {} is not a JSON record (the file is damaged; "
-                                "a torn line can only be the last one)",
-                                path.string(), line_number));
+                throw Error(fmt::format("{}: line {} is not a run record ({}); the file is "
+                                        "damaged: only the last line may be torn",
+                                        path.string(), line_number, problem));
             }
+            const auto key = std::make_tuple(record["problem"].get<std::string>(),
+                                             record["algorithm"].get<std::string>(),
+                                             record["run"].get<std::uint64_t>());
+            const auto [where, inserted] = seen.emplace(key, line_number);
+            if (!inserted)
+                throw Error(fmt::format(
+                    "{}: line {} repeats run {} of problem '{}' x algorithm '{}' (first on line "
+                    "{}); a runner never writes a run twice, so the file was edited or joined: "
+                    "keep one of the two lines",
+                    path.string(), line_number, std::get<2>(key), std::get<0>(key),
+                    std::get<1>(key), where->second));
             contents.records.push_back(std::move(record));
         }
         start = end + 1;
