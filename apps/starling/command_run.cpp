@@ -7,13 +7,39 @@
 #include <fmt/format.h>
 #include <boost/program_options.hpp>
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <atomic>
 
 #include <iostream>
 
 namespace po = boost::program_options;
 
 namespace starling::cli {
+
+namespace {
+
+// SIGINT (Ctrl-C) and SIGTERM: the first asks the runner to stop cleanly (a line being written
+// is finished; runs in progress are dropped and redone by --resume); the handler then resets,
+// so a second one ends the process at once (at worst a torn last line, which --resume drops).
+std::atomic<int> stop_signal{0};
+
+extern "C" void request_stop(int signal) {
+    stop_signal.store(signal);
+}
+
+void catch_stop_signals() {
+    static_assert(std::atomic<int>::is_always_lock_free);
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND | SA_RESTART;
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+}
+
+}  // namespace
 
 int command_run(const std::vector<std::string>& args, const Registry& registry) {
     po::options_description options(
@@ -74,7 +100,20 @@ int command_run(const std::vector<std::string>& args, const Registry& registry) 
         experiment.runs, runner.output_directory->string());
     std::fflush(stdout);
 
+    catch_stop_signals();
+    runner.interrupt = &stop_signal;
     const RunnerOutcome outcome = run_experiment_matrix(experiment, registry, runner);
+    if (outcome.interrupted) {
+        const int signal = outcome.interrupted;
+        std::cerr << fmt::format(
+            "\nstarling run: stopped by {} after {} of {} runs ({} done now); they are kept in "
+            "{}.\nContinue with: starling run {} --out {} --resume\n",
+            signal == SIGINT ? "SIGINT (Ctrl-C)" : signal == SIGTERM ? "SIGTERM" : "a signal",
+            outcome.runs_done_before + outcome.runs_done_now, total, outcome.runs_done_now,
+            runner.output_directory->string(), vm["experiment"].as<std::string>(),
+            runner.output_directory->string());
+        return 128 + signal;
+    }
     if (outcome.dropped_torn_line)
         fmt::print(
             "starling run: dropped a torn last line of runs.jsonl (an interrupted run, "

@@ -225,7 +225,13 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
         if (!out) throw Error(system_error("cannot write", temporary));
         out << text;
         out.flush();
-        if (!out) throw Error(system_error("cannot write", temporary));
+        if (!out) {
+            const std::string message = system_error("cannot write", temporary);
+            out.close();
+            std::error_code ignored;
+            std::filesystem::remove(temporary, ignored);  // a full disk: give its space back
+            throw Error(message);
+        }
     }
     std::error_code ec;
     std::filesystem::rename(temporary, path, ec);
@@ -254,16 +260,27 @@ void JsonlAppender::append(const std::string& line) {
     // One write() for the whole line; a regular file takes it whole unless the disk is full or
     // a signal interrupts, and then the rest follows (a kill in between leaves a torn line,
     // which the reader drops).
+    // When the write or the flush fails (a full disk), the file is cut back to where it was, so
+    // it holds whole lines only and the runs before stay readable.
+    const off_t before = ::lseek(fd_, 0, SEEK_END);
+    const auto fail = [&](const char* what) {
+        const int error = errno;
+        if (before >= 0 && ::ftruncate(fd_, before) == 0) (void)::fdatasync(fd_);
+        errno = error;
+        throw Error(system_error(what, path_) +
+                    "; the runs finished before are kept: make room, then run again with "
+                    "--resume");
+    };
     std::size_t written = 0;
     while (written < line.size()) {
         const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
         if (n < 0) {
             if (errno == EINTR) continue;
-            throw Error(system_error("cannot write", path_));
+            fail("cannot write");
         }
         written += std::size_t(n);
     }
-    if (::fdatasync(fd_) != 0) throw Error(system_error("cannot flush", path_));
+    if (::fdatasync(fd_) != 0) fail("cannot flush");
 }
 
 namespace {

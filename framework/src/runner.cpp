@@ -2,6 +2,7 @@
 
 #include "starling/error.hpp"
 #include "starling/memory_limits.hpp"
+#include "starling/observer.hpp"
 #include "starling/results.hpp"
 #include "starling/statistics.hpp"
 
@@ -45,6 +46,28 @@ struct ExistingResults {
     bool torn = false;
 };
 
+// A directory a runner was killed in before it wrote manifest.json: nothing in it but the
+// problems/ folder with its files, an empty runs.jsonl and temporary files. No run finished
+// there, so --resume may start it afresh.
+bool killed_before_manifest(const std::filesystem::path& dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name == "problems" && entry.is_directory()) {
+            for (const auto& file : fs::directory_iterator(entry.path(), ec)) {
+                const auto ext = file.path().extension();
+                if (!file.is_regular_file() || (ext != ".json" && ext != ".tmp")) return false;
+            }
+        } else if (name == "runs.jsonl") {
+            if (!entry.is_regular_file() || fs::file_size(entry.path(), ec) != 0) return false;
+        } else if (entry.path().extension() != ".tmp") {
+            return false;
+        }
+    }
+    return !ec;
+}
+
 // Checks that the runner may write into dir (creating it when needed) and, on resume, that it
 // holds this experiment. Returns the original start time ("" for a new directory).
 std::string open_directory(const Experiment& experiment, const std::filesystem::path& dir,
@@ -63,6 +86,10 @@ std::string open_directory(const Experiment& experiment, const std::filesystem::
                         "experiment there, or choose another --out",
                         dir.string()));
     const auto manifest_path = dir / "manifest.json";
+    if (!fs::exists(manifest_path) && killed_before_manifest(dir)) {
+        fs::create_directories(dir / "problems");
+        return "";
+    }
     if (!fs::exists(manifest_path))
         throw Error(
             fmt::format("cannot resume {}: it is not empty and has no manifest.json, so "
@@ -137,6 +164,21 @@ std::filesystem::path default_output_directory(const Experiment& experiment) {
 }
 
 namespace {
+
+// Thrown out of a run by InterruptWatch when the runner is asked to stop.
+struct RunInterrupted {};
+
+class InterruptWatch final : public Observer {
+  public:
+    explicit InterruptWatch(const std::atomic<int>* flag) : flag_(flag) {}
+    Verdict on_iteration(const Progress&) override {
+        if (flag_ && flag_->load(std::memory_order_relaxed) != 0) throw RunInterrupted{};
+        return Verdict::proceed;
+    }
+
+  private:
+    const std::atomic<int>* flag_;
+};
 
 struct Components {
     std::vector<AnyProblem> problems;
@@ -253,10 +295,14 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
     std::mutex mutex;  // guards the appender, the records and first_error
     std::vector<RunRecord> records;
 
+    const auto interrupted = [&] {
+        return options.interrupt && options.interrupt->load(std::memory_order_relaxed) != 0;
+    };
     auto worker = [&]() {
         // This thread's own copies of the problems, made on first use.
         std::vector<std::optional<AnyProblem>> problems(prototypes.size());
-        while (!failed) {
+        InterruptWatch watch(options.interrupt);
+        while (!failed && !interrupted()) {
             const std::size_t i = next++;
             if (i >= pending.size()) return;
             const RunSpec& spec = pending[i];
@@ -271,8 +317,8 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
                                                            algorithm.encoding_parameters, *problem);
                 RunResult result =
                     solve(*problem, encoding, optimizers[spec.algorithm],
-                          run_termination(experiment, spec), spec.seed, {}, {}, algorithm.label,
-                          experiment.trace_every);
+                          run_termination(experiment, spec), spec.seed, {&watch}, {},
+                          algorithm.label, experiment.trace_every);
                 std::string line;
                 if (appender)
                     line = results::run_record(experiment, spec, result, experiment.trace_every)
@@ -287,6 +333,8 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
                     ++outcome.runs_done_now;
                 }
                 progress.run_finished();
+            } catch (const RunInterrupted&) {
+                return;  // abandoned, not written: --resume does it again
             } catch (const std::bad_alloc&) {
                 std::lock_guard lock(mutex);
                 if (!first_error)
@@ -324,6 +372,15 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
     }
     progress.finish();
     if (first_error) std::rethrow_exception(first_error);
+    if (interrupted()) {
+        // The finished runs are in runs.jsonl; manifest.json keeps no finish time, so the
+        // directory reads as partial until --resume completes it.
+        outcome.interrupted = options.interrupt->load();
+        outcome.wall_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start)
+                .count();
+        return outcome;
+    }
 
     if (dir) {
         // runs.jsonl is the record of truth: runs.csv is rebuilt from it, sorted by index.
