@@ -18,9 +18,15 @@ namespace {
 
 // A plugin that fails to load is reported and skipped: `list` and `--help` keep working, and a
 // command that needs one of its components fails with an unknown-name error after this one.
-bool try_load(const std::filesystem::path& file, starling::Registry& registry) {
+// Plugins from outside the installation (--plugin, STARLING_PLUGIN_PATH, a YAML `plugins:`
+// list) run someone's code: each is named on stderr, with its path, as it loads.
+bool try_load(const std::filesystem::path& file, starling::Registry& registry,
+              bool announce = true) {
     try {
-        starling::load_plugin(file, registry);
+        const auto loaded = starling::load_plugin(file, registry);
+        if (loaded && announce)
+            std::cerr << "starling: loaded plugin '" << loaded->name << "' (built for starling "
+                      << loaded->framework_version << ") from " << loaded->path << "\n";
         return true;
     } catch (const std::exception& e) {
         std::cerr << "starling: " << e.what() << "\n";
@@ -35,7 +41,7 @@ bool try_load(const std::filesystem::path& file, starling::Registry& registry) {
 bool load_plugins(std::vector<std::string>& args, starling::Registry& registry) {
     bool all_loaded = true;
     for (const auto& file : starling::plugin_files_in(starling::builtin_plugin_directory()))
-        all_loaded &= try_load(file, registry);
+        all_loaded &= try_load(file, registry, false);
     for (const auto& dir : starling::plugin_path_from_environment())
         for (const auto& file : starling::plugin_files_in(dir))
             all_loaded &= try_load(file, registry);
