@@ -373,6 +373,11 @@ std::shared_ptr<const Terrain> read_dem(const fs::path& file, const DemOptions& 
 
 }  // namespace
 
+std::shared_ptr<const Terrain> read_dem_raster(const std::string& gdal_name,
+                                               const DemOptions& options) {
+    return read_dem(gdal_name, options);
+}
+
 std::shared_ptr<const Terrain> load_dem(const std::filesystem::path& file,
                                         const DemOptions& options) {
     std::error_code ec;

@@ -182,6 +182,10 @@ struct DemOptions {
 // options) for the life of the process.
 std::shared_ptr<const Terrain> load_dem(const std::filesystem::path& file,
                                         const DemOptions& options = {});
+// The same reading and checks for any name GDAL opens (a /vsimem/ buffer, say), without the
+// cache: the fuzzing harness's way in (fuzz/harnesses/dem_loader.cpp).
+std::shared_ptr<const Terrain> read_dem_raster(const std::string& gdal_name,
+                                               const DemOptions& options = {});
 
 // Hills, ridges and valleys of realistic scale, the same for the same options on every run.
 struct SyntheticTerrainOptions {
