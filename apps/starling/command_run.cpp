@@ -108,7 +108,9 @@ int command_run(const std::vector<std::string>& args, const Registry& registry) 
         std::cerr << fmt::format(
             "\nstarling run: stopped by {} after {} of {} runs ({} done now); they are kept in "
             "{}.\nContinue with: starling run {} --out {} --resume\n",
-            signal == SIGINT ? "SIGINT (Ctrl-C)" : signal == SIGTERM ? "SIGTERM" : "a signal",
+            signal == SIGINT    ? "SIGINT (Ctrl-C)"
+            : signal == SIGTERM ? "SIGTERM"
+                                : "a signal",
             outcome.runs_done_before + outcome.runs_done_now, total, outcome.runs_done_now,
             runner.output_directory->string(), vm["experiment"].as<std::string>(),
             runner.output_directory->string());

@@ -4,9 +4,9 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <string>
-#include <unistd.h>
 
 namespace starling {
 
@@ -38,13 +38,12 @@ void require_memory(const ConfigLocation& where, const std::string& what, double
                     const std::string& advice) {
     const std::uint64_t limit = memory_limit_bytes();
     if (limit == 0 || bytes <= double(limit)) return;
-    throw ConfigError(where, fmt::format("{} would need about {} of memory; this machine has {}{}: "
-                                         "{}",
-                                         what, human_bytes(bytes), human_bytes(double(limit)),
-                                         std::getenv("STARLING_MEMORY_LIMIT")
-                                             ? " (STARLING_MEMORY_LIMIT)"
-                                             : "",
-                                         advice));
+    throw ConfigError(
+        where, fmt::format("{} would need about {} of memory; this machine has {}{}: "
+                           "{}",
+                           what, human_bytes(bytes), human_bytes(double(limit)),
+                           std::getenv("STARLING_MEMORY_LIMIT") ? " (STARLING_MEMORY_LIMIT)" : "",
+                           advice));
 }
 
 void require_population_memory(const ParameterSet& parameters, std::size_t dimension,

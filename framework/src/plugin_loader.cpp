@@ -42,31 +42,34 @@ void check_who_can_write(const std::string& path) {
         throw Error(fmt::format("plugin {}: cannot be read: {}", path, std::strerror(errno)));
     const uid_t me = ::geteuid();
     if (file.st_uid != me && file.st_uid != 0)
-        throw Error(fmt::format("plugin {}: refused: it belongs to another user (uid {}), who "
-                                "chooses the code it runs; loading a plugin runs its code as you",
-                                path, file.st_uid));
+        throw Error(
+            fmt::format("plugin {}: refused: it belongs to another user (uid {}), who "
+                        "chooses the code it runs; loading a plugin runs its code as you",
+                        path, file.st_uid));
     if (file.st_mode & (S_IWGRP | S_IWOTH))
-        throw Error(fmt::format("plugin {}: refused: the file is writable by {} (mode {}), so "
-                                "anyone in it chooses the code starling runs as you; make it "
-                                "yours alone: chmod go-w {}",
-                                path, file.st_mode & S_IWOTH ? "others" : "its group",
-                                octal_mode(file.st_mode), path));
+        throw Error(fmt::format(
+            "plugin {}: refused: the file is writable by {} (mode {}), so "
+            "anyone in it chooses the code starling runs as you; make it "
+            "yours alone: chmod go-w {}",
+            path, file.st_mode & S_IWOTH ? "others" : "its group", octal_mode(file.st_mode), path));
     const std::string folder = std::filesystem::path(path).parent_path().string();
     struct stat dir {};
     if (::stat(folder.c_str(), &dir) != 0)
-        throw Error(fmt::format("plugin {}: its folder cannot be read: {}", path,
-                                std::strerror(errno)));
+        throw Error(
+            fmt::format("plugin {}: its folder cannot be read: {}", path, std::strerror(errno)));
     const bool sticky = dir.st_mode & S_ISVTX;
     if ((dir.st_mode & (S_IWGRP | S_IWOTH)) && !(sticky && file.st_uid == me))
-        throw Error(fmt::format("plugin {}: refused: its folder {} is writable by {} (mode {}), "
-                                "so anyone in it can replace the plugin; chmod go-w {} or move "
-                                "the plugin to a folder of your own",
-                                path, folder, dir.st_mode & S_IWOTH ? "others" : "its group",
-                                octal_mode(dir.st_mode), folder));
+        throw Error(
+            fmt::format("plugin {}: refused: its folder {} is writable by {} (mode {}), "
+                        "so anyone in it can replace the plugin; chmod go-w {} or move "
+                        "the plugin to a folder of your own",
+                        path, folder, dir.st_mode & S_IWOTH ? "others" : "its group",
+                        octal_mode(dir.st_mode), folder));
     if (dir.st_uid != me && dir.st_uid != 0)
-        throw Error(fmt::format("plugin {}: refused: its folder {} belongs to another user (uid "
-                                "{})",
-                                path, folder, dir.st_uid));
+        throw Error(
+            fmt::format("plugin {}: refused: its folder {} belongs to another user (uid "
+                        "{})",
+                        path, folder, dir.st_uid));
 }
 
 }  // namespace

@@ -335,9 +335,10 @@ JsonlContents read_jsonl(const std::filesystem::path& path) {
                     contents.torn_tail = true;
                     break;
                 }
-                throw Error(fmt::format("{}: line {} is not a run record ({}); the file is "
-                                        "damaged: only the last line may be torn",
-                                        path.string(), line_number, problem));
+                throw Error(
+                    fmt::format("{}: line {} is not a run record ({}); the file is "
+                                "damaged: only the last line may be torn",
+                                path.string(), line_number, problem));
             }
             const auto key = std::make_tuple(record["problem"].get<std::string>(),
                                              record["algorithm"].get<std::string>(),

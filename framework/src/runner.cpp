@@ -223,16 +223,14 @@ Components build_components(const Experiment& experiment, const Registry& regist
     for (std::size_t p = 0; p < prototypes.size(); ++p)
         for (std::size_t a = 0; a < experiment.algorithms.size(); ++a) {
             const AlgorithmSetup& setup = experiment.algorithms[a];
-            const AnyEncoding encoding =
-                at_entry(fmt::format("algorithms[{}].encoding", a), [&] {
-                    return make_encoding(registry, setup.encoding, setup.encoding_parameters,
-                                         prototypes[p]);
-                });
-            require_population_memory(
-                setup.parameters, encoding.genotype_dimension(), experiment.file.string(),
-                fmt::format("algorithms[{}].", a),
-                fmt::format("problem '{}' through encoding '{}'", experiment.problems[p].label,
-                            setup.encoding));
+            const AnyEncoding encoding = at_entry(fmt::format("algorithms[{}].encoding", a), [&] {
+                return make_encoding(registry, setup.encoding, setup.encoding_parameters,
+                                     prototypes[p]);
+            });
+            require_population_memory(setup.parameters, encoding.genotype_dimension(),
+                                      experiment.file.string(), fmt::format("algorithms[{}].", a),
+                                      fmt::format("problem '{}' through encoding '{}'",
+                                                  experiment.problems[p].label, setup.encoding));
         }
     return built;
 }
@@ -315,10 +313,9 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
                 const AlgorithmSetup& algorithm = experiment.algorithms[spec.algorithm];
                 const AnyEncoding encoding = make_encoding(registry, algorithm.encoding,
                                                            algorithm.encoding_parameters, *problem);
-                RunResult result =
-                    solve(*problem, encoding, optimizers[spec.algorithm],
-                          run_termination(experiment, spec), spec.seed, {&watch}, {},
-                          algorithm.label, experiment.trace_every);
+                RunResult result = solve(*problem, encoding, optimizers[spec.algorithm],
+                                         run_termination(experiment, spec), spec.seed, {&watch}, {},
+                                         algorithm.label, experiment.trace_every);
                 std::string line;
                 if (appender)
                     line = results::run_record(experiment, spec, result, experiment.trace_every)
@@ -377,8 +374,7 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
         // directory reads as partial until --resume completes it.
         outcome.interrupted = options.interrupt->load();
         outcome.wall_seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start)
-                .count();
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
         return outcome;
     }
 

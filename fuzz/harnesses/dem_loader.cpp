@@ -86,10 +86,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto dem = fuzz::scratch_file({reinterpret_cast<const char*>(data), size}, "dem.tif");
     for (const char* mode : {"safe", "reference"})
         fuzz::refusals_only([&] {
-            const auto terrain = load_dem(dem, {std::string(mode) == "reference"
-                                                    ? DemGrid::reference
-                                                    : DemGrid::metric,
-                                                0.0});
+            const auto terrain = load_dem(
+                dem,
+                {std::string(mode) == "reference" ? DemGrid::reference : DemGrid::metric, 0.0});
             plan_across(dem, *terrain, mode);
         });
     return 0;

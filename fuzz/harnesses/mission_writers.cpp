@@ -60,8 +60,8 @@ Mission mission_from(fuzz::Bytes& in) {
         if (in.byte() % 2) t.top_amsl = in.in(-400.0, 9000.0);
         for (int k = 0; k <= 8; ++k) {
             const double a = 2.0 * M_PI * k / 8.0;
-            t.outline.push_back({t.centre.latitude + 0.01 * std::sin(a),
-                                 t.centre.longitude + 0.01 * std::cos(a)});
+            t.outline.push_back(
+                {t.centre.latitude + 0.01 * std::sin(a), t.centre.longitude + 0.01 * std::cos(a)});
         }
         t.outline.back() = t.outline.front();
         m.threats.push_back(t);
@@ -69,15 +69,26 @@ Mission mission_from(fuzz::Bytes& in) {
     const auto nan = std::numeric_limits<double>::quiet_NaN();
     const std::uint8_t frame = mavlink::frame_of(m.options.altitude_frame);
     if (m.options.takeoff_altitude)
-        m.items.push_back({mavlink::nav_takeoff, frame, {0, 0, 0, nan}, m.home.latitude,
-                           m.home.longitude, *m.options.takeoff_altitude});
+        m.items.push_back({mavlink::nav_takeoff,
+                           frame,
+                           {0, 0, 0, nan},
+                           m.home.latitude,
+                           m.home.longitude,
+                           *m.options.takeoff_altitude});
     for (const MissionWaypoint& w : m.waypoints)
-        m.items.push_back({mavlink::nav_waypoint, frame, {0, 0, 0, nan}, w.position.latitude,
-                           w.position.longitude, m.altitude_in_frame(w)});
+        m.items.push_back({mavlink::nav_waypoint,
+                           frame,
+                           {0, 0, 0, nan},
+                           w.position.latitude,
+                           w.position.longitude,
+                           m.altitude_in_frame(w)});
     if (m.options.finish == MissionFinish::land)
-        m.items.push_back({mavlink::nav_land, frame, {0, 0, 0, nan},
+        m.items.push_back({mavlink::nav_land,
+                           frame,
+                           {0, 0, 0, nan},
                            m.waypoints.back().position.latitude,
-                           m.waypoints.back().position.longitude, 0.0});
+                           m.waypoints.back().position.longitude,
+                           0.0});
     else if (m.options.finish == MissionFinish::rtl)
         m.items.push_back({mavlink::nav_return_to_launch, frame, {0, 0, 0, 0}, 0, 0, 0});
     return m;

@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             pixels = (s.terrain.synthetic.width / s.terrain.synthetic.resolution) *
                      (s.terrain.synthetic.depth / s.terrain.synthetic.resolution);
         else
-            return;  // DEMs: fuzz/harnesses/dem_loader.cpp
+            return;                                       // DEMs: fuzz/harnesses/dem_loader.cpp
         if (pixels > 250000.0 || s.nodes > 2000) return;  // valid, only slow to build
         const auto model = build_path_model(s, std::nullopt, 0);
         STARLING_FUZZ_CHECK(model->nodes >= 3);

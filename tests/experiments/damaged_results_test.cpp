@@ -5,8 +5,8 @@
 #include "starling/error.hpp"
 #include "starling/results.hpp"
 
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -40,8 +40,9 @@ TEST_CASE("every damaged runs.jsonl of the shared corpus reads as expected",
                                         Catch::Contains(fmt::format(
                                             "line {}", expected["error_line"].get<int>())));
                 if (expected.contains("first_line"))
-                    CHECK_THAT(message, Catch::Contains(fmt::format(
-                                            "first on line {}", expected["first_line"].get<int>())));
+                    CHECK_THAT(message,
+                               Catch::Contains(fmt::format("first on line {}",
+                                                           expected["first_line"].get<int>())));
             }
         } else {
             const results::JsonlContents contents = results::read_jsonl(file);

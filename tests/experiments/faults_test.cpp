@@ -64,8 +64,8 @@ struct Setup {
         REQUIRE(lines_in(reference / "runs.jsonl") == total_runs);
     }
     std::vector<std::string> run_args(const std::filesystem::path& out, bool resume) const {
-        std::vector<std::string> a{"run", file.string(), "--out", out.string(), "--threads", "2",
-                                   "--quiet"};
+        std::vector<std::string> a{"run",       file.string(), "--out",  out.string(),
+                                   "--threads", "2",           "--quiet"};
         if (resume) a.push_back("--resume");
         return a;
     }
@@ -98,8 +98,8 @@ TEST_CASE("SIGKILL at 20 random points, resumed each time, ends with the uninter
         // A kill point: after 0 to 2 more finished runs, then 0 to 15 ms more; 0 runs means any
         // time from start-up on (reading the directory, the first run).
         const std::size_t more = std::uniform_int_distribution<std::size_t>(0, 2)(random);
-        const auto delay = std::chrono::microseconds(
-            std::uniform_int_distribution<int>(0, 15000)(random));
+        const auto delay =
+            std::chrono::microseconds(std::uniform_int_distribution<int>(0, 15000)(random));
         const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
         int status = 0;
         bool exited = false;

@@ -73,8 +73,9 @@ TEST_CASE("a run matrix beyond ten million runs is refused at 'runs'", "[experim
     const std::string e = check_error(
         "runs: 4000000\nproblems: [quadratic, {name: quadratic, label: q2}]\n"
         "algorithms: [pso, de]\n");
-    CHECK_THAT(e, Catch::Contains("'runs'") && Catch::Contains("4000000 x 2 problems x 2 "
-                                                               "algorithms") &&
+    CHECK_THAT(e, Catch::Contains("'runs'") &&
+                      Catch::Contains("4000000 x 2 problems x 2 "
+                                      "algorithms") &&
                       Catch::Contains("at most 10000000"));
 }
 

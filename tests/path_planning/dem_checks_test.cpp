@@ -53,8 +53,8 @@ TEST_CASE("a DEM of nothing but nodata is refused, even with a fill height",
     spec.nodata = -9999.0;
     const auto file =
         write_geotiff(folder.path() / "empty.tif", spec, [](int, int) { return -9999.0; });
-    for (const DemOptions& options : {DemOptions{}, DemOptions{DemGrid::metric, 0.0},
-                                      DemOptions{DemGrid::reference, 5.0}}) {
+    for (const DemOptions& options :
+         {DemOptions{}, DemOptions{DemGrid::metric, 0.0}, DemOptions{DemGrid::reference, 5.0}}) {
         const std::string e = error_of(file, options);
         CHECK_THAT(e, Catch::Contains("empty.tif") && Catch::Contains("every one of its 200 "
                                                                       "pixels is nodata"));
@@ -76,12 +76,10 @@ TEST_CASE("nodata holes are refused unless the scenario gives the height to fill
         INFO(k.name);
         RasterSpec spec = projected_spec();
         spec.nodata = k.nodata;
-        const auto file = write_geotiff(folder.path() / (std::string(k.name) + ".tif"), spec,
-                                        [&](int c, int r) {
-                                            return (c == 4 && r == 6) || (c == 5 && r == 6)
-                                                       ? double(k.hole)
-                                                       : plane(c, r);
-                                        });
+        const auto file =
+            write_geotiff(folder.path() / (std::string(k.name) + ".tif"), spec, [&](int c, int r) {
+                return (c == 4 && r == 6) || (c == 5 && r == 6) ? double(k.hole) : plane(c, r);
+            });
         for (const DemGrid grid : {DemGrid::metric, DemGrid::reference}) {
             const std::string e = error_of(file, {grid, std::nullopt});
             CHECK_THAT(e, Catch::Contains(std::string(k.name) + ".tif") &&
@@ -129,13 +127,12 @@ TEST_CASE("heights that are not ground on Earth are refused", "[path_planning][d
     testing::TemporaryFolder folder;
     for (const double absurd : {12500.0, -12001.0, 3.0e38}) {
         INFO(absurd);
-        const auto file = write_geotiff(folder.path() / "absurd.tif", projected_spec(),
-                                        [&](int c, int r) { return c == 7 && r == 1 ? absurd
-                                                                                    : plane(c, r); });
-        CHECK_THAT(error_of(file), Catch::Contains("absurd.tif") &&
-                                       Catch::Contains("column 8, row 2") &&
-                                       Catch::Contains("beyond +-12 km") &&
-                                       Catch::Contains("-a_nodata"));
+        const auto file =
+            write_geotiff(folder.path() / "absurd.tif", projected_spec(),
+                          [&](int c, int r) { return c == 7 && r == 1 ? absurd : plane(c, r); });
+        CHECK_THAT(error_of(file),
+                   Catch::Contains("absurd.tif") && Catch::Contains("column 8, row 2") &&
+                       Catch::Contains("beyond +-12 km") && Catch::Contains("-a_nodata"));
     }
     // Everest and the Dead Sea shore are ground.
     const auto real = write_geotiff(folder.path() / "real.tif", projected_spec(),
@@ -149,7 +146,8 @@ TEST_CASE("a raster of one height everywhere is refused as terrain",
     RasterSpec spec = projected_spec();
     spec.nodata = -1.0;
     const auto zero = write_geotiff(folder.path() / "zero.tif", spec, [](int, int) { return 0.0; });
-    CHECK_THAT(error_of(zero), Catch::Contains("zero.tif") && Catch::Contains("same height (0 m)") &&
+    CHECK_THAT(error_of(zero), Catch::Contains("zero.tif") &&
+                                   Catch::Contains("same height (0 m)") &&
                                    Catch::Contains("type: flat"));
     // One height beside holes is no better.
     const auto one = write_geotiff(folder.path() / "one.tif", spec,
@@ -215,8 +213,8 @@ TEST_CASE("several bands: refused unless one is named, then that band is read",
                                            Catch::Contains("1 'slope'"));
     // A named band of a rotated raster is the one warped.
     const double a = 0.2;
-    spec.geotransform = {500000, 30 * std::cos(a), 30 * std::sin(a), 4600000, 30 * std::sin(a),
-                         -30 * std::cos(a)};
+    spec.geotransform = {500000,  30 * std::cos(a), 30 * std::sin(a),
+                         4600000, 30 * std::sin(a), -30 * std::cos(a)};
     const auto rotated = write_geotiff(folder.path() / "rotated-bands.tif", spec, plane);
     height.grid = DemGrid::metric;
     const auto warped = load_dem(rotated, height);

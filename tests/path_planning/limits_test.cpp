@@ -15,11 +15,11 @@ using namespace starling::path_planning;
 
 TEST_CASE("a path of absurdly many nodes is refused at 'nodes'", "[path_planning][limits]") {
     testing::TemporaryFolder folder;
-    const auto file = folder.write(
-        "many.yaml",
-        "terrain: {type: flat, height: 10, width: 1000, depth: 1000, resolution: 10}\n"
-        "start: [100, 100, 150]\ngoal: [900, 900, 150]\nnodes: 1000000000\n"
-        "altitude: {min: 100, max: 200}\n");
+    const auto file =
+        folder.write("many.yaml",
+                     "terrain: {type: flat, height: 10, width: 1000, depth: 1000, resolution: 10}\n"
+                     "start: [100, 100, 150]\ngoal: [900, 900, 150]\nnodes: 1000000000\n"
+                     "altitude: {min: 100, max: 200}\n");
     try {
         make_uav_path_problem(file);
         FAIL("accepted 10^9 nodes");

@@ -2,8 +2,8 @@
 
 #include "starling/version_config.hpp"
 
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 
 #include <unistd.h>
 
@@ -106,11 +106,10 @@ TEST_CASE("a plugin file or folder others could have written is refused, as ssh 
     SECTION("file writable by its group") {
         Registry registry;
         const auto file = plugin_copy(base / "a", usual | perms::group_write, usual);
-        CHECK_THAT(load_error(file, registry), Catch::Contains("libcopied_walk.so") &&
-                                                   Catch::Contains("refused") &&
-                                                   Catch::Contains("writable by its group") &&
-                                                   Catch::Contains("0775") &&
-                                                   Catch::Contains("chmod go-w"));
+        CHECK_THAT(load_error(file, registry),
+                   Catch::Contains("libcopied_walk.so") && Catch::Contains("refused") &&
+                       Catch::Contains("writable by its group") && Catch::Contains("0775") &&
+                       Catch::Contains("chmod go-w"));
         CHECK(registry.algorithms().empty());
     }
     SECTION("file writable by others") {
@@ -122,10 +121,9 @@ TEST_CASE("a plugin file or folder others could have written is refused, as ssh 
         Registry registry;
         const auto file =
             plugin_copy(base / "c", usual, usual | perms::group_write | perms::others_write);
-        CHECK_THAT(load_error(file, registry), Catch::Contains("libcopied_walk.so") &&
-                                                   Catch::Contains("its folder") &&
-                                                   Catch::Contains("0777") &&
-                                                   Catch::Contains("replace the plugin"));
+        CHECK_THAT(load_error(file, registry),
+                   Catch::Contains("libcopied_walk.so") && Catch::Contains("its folder") &&
+                       Catch::Contains("0777") && Catch::Contains("replace the plugin"));
     }
     SECTION("a sticky shared folder (like /tmp) with the user's own file, and a tidy folder") {
         Registry registry;
@@ -143,21 +141,21 @@ TEST_CASE("a plugin file or folder others could have written is refused, as ssh 
 }
 
 TEST_CASE("plugins named on the command line are announced on stderr, not stdout", "[plugins]") {
-    const std::string out = (std::filesystem::temp_directory_path() /
-                             fmt::format("starling-announce-{}", getpid()))
-                                .string();
-    const std::string command = fmt::format("{} --plugin {} list > {}.out 2> {}.err",
-                                            STARLING_EXECUTABLE,
-                                            fixture("libtest_walk.so").string(), out, out);
+    const std::string out =
+        (std::filesystem::temp_directory_path() / fmt::format("starling-announce-{}", getpid()))
+            .string();
+    const std::string command =
+        fmt::format("{} --plugin {} list > {}.out 2> {}.err", STARLING_EXECUTABLE,
+                    fixture("libtest_walk.so").string(), out, out);
     REQUIRE(std::system(command.c_str()) == 0);
     const auto read = [](const std::string& file) {
         std::ifstream in(file);
         return std::string((std::istreambuf_iterator<char>(in)), {});
     };
     const std::string said = read(out + ".err");
-    CHECK_THAT(said, Catch::Contains("loaded plugin 'test_walk'") &&
-                         Catch::Contains(std::filesystem::canonical(fixture("libtest_walk.so"))
-                                             .string()));
+    CHECK_THAT(
+        said, Catch::Contains("loaded plugin 'test_walk'") &&
+                  Catch::Contains(std::filesystem::canonical(fixture("libtest_walk.so")).string()));
     const std::string listed = read(out + ".out");
     CHECK_THAT(listed, Catch::Contains("test-walk"));
     CHECK_THAT(listed, !Catch::Contains("loaded plugin"));

@@ -2,9 +2,9 @@
 
 #include "commands.hpp"
 
-#include "starling/memory_limits.hpp"
 #include "starling/error.hpp"
 #include "starling/experiment.hpp"
+#include "starling/memory_limits.hpp"
 #include "starling/path_planning/geographic_frame.hpp"
 #include "starling/path_planning/mission_files.hpp"
 #include "starling/path_planning/uav_path_problem.hpp"
@@ -234,9 +234,9 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
     const AnyOptimizer optimizer = algorithm.make(algorithm_parameters, registry);
     const AnyEncoding encoding =
         make_encoding(registry, encoding_name, encoding_parameters, problem);
-    require_population_memory(algorithm_parameters, encoding.genotype_dimension(), "--set", "",
-                              fmt::format("scenario {} through encoding '{}'", scenario,
-                                          encoding_name));
+    require_population_memory(
+        algorithm_parameters, encoding.genotype_dimension(), "--set", "",
+        fmt::format("scenario {} through encoding '{}'", scenario, encoding_name));
     const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
 
     const RunResult result =

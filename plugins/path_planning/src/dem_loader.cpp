@@ -16,8 +16,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 
@@ -103,8 +103,8 @@ std::string band_name(GDALRasterBand& band) {
 std::string band_names(GDALDataset& dataset) {
     std::string names;
     for (int b = 1; b <= dataset.GetRasterCount(); ++b)
-        names += fmt::format("{}{} '{}'", b == 1 ? "" : ", ", b,
-                             band_name(*dataset.GetRasterBand(b)));
+        names +=
+            fmt::format("{}{} '{}'", b == 1 ? "" : ", ", b, band_name(*dataset.GetRasterBand(b)));
     return names;
 }
 
@@ -235,8 +235,7 @@ SourceHeights read_source(GDALDataset& dataset, int band_index, const fs::path& 
 Dataset single_band(GDALDataset& source, int band_index, const fs::path& file) {
     const std::string band = std::to_string(band_index);
     const char* arguments[] = {"-of", "VRT", "-b", band.c_str(), nullptr};
-    GDALTranslateOptions* options =
-        GDALTranslateOptionsNew(const_cast<char**>(arguments), nullptr);
+    GDALTranslateOptions* options = GDALTranslateOptionsNew(const_cast<char**>(arguments), nullptr);
     if (!options) fail(file, "cannot select its band: " + QuietGdalErrors::last_message());
     int usage_error = 0;
     GDALDatasetH copy = GDALTranslate("", GDALDataset::ToHandle(&source), options, &usage_error);
@@ -339,9 +338,9 @@ std::shared_ptr<const Terrain> read_dem(const fs::path& file, const DemOptions& 
                                    "{:.4g}; crop or coarsen it first",
                                    columns, rows, max_dem_pixels));
         values.resize(columns * rows);
-        if (grid->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, int(columns), int(rows),
-                                             values.data(), int(columns), int(rows), GDT_Float32,
-                                             0, 0, nullptr) != CE_None)
+        if (grid->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, int(columns), int(rows), values.data(),
+                                             int(columns), int(rows), GDT_Float32, 0, 0,
+                                             nullptr) != CE_None)
             fail(file, "cannot read its warped pixels: " + QuietGdalErrors::last_message());
         metric = true;
         geo.warped = true;

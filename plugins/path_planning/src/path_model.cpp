@@ -210,9 +210,9 @@ std::shared_ptr<const PathModel> build_path_model(const Scenario& s, std::option
                                       "nodes",
                                       m->nodes, 3 * (m->nodes - 2), max_nodes));
     if (s.threats.size() > max_threats)
-        throw ConfigError({s.file.string(), "threats"},
-                          fmt::format("{} threats; a scenario has at most {}", s.threats.size(),
-                                      max_threats));
+        throw ConfigError(
+            {s.file.string(), "threats"},
+            fmt::format("{} threats; a scenario has at most {}", s.threats.size(), max_threats));
     m->terrain = load_scenario_terrain(s, m->mode);
     const Terrain& t = *m->terrain;
     const UnitConversion convert(s, m->mode, t);

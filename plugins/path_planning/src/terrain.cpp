@@ -102,9 +102,10 @@ Terrain::Terrain(std::size_t columns, std::size_t rows, std::vector<float> heigh
         throw Error(fmt::format("terrain {}: pixel size must be positive", origin_.description));
     for (std::size_t i = 0; i < heights.size(); ++i)
         if (!std::isfinite(heights[i]))
-            throw Error(fmt::format("terrain {}: the height at column {}, row {} is not a finite "
-                                    "number",
-                                    origin_.description, i % columns_ + 1, i / columns_ + 1));
+            throw Error(
+                fmt::format("terrain {}: the height at column {}, row {} is not a finite "
+                            "number",
+                            origin_.description, i % columns_ + 1, i / columns_ + 1));
     const auto [lo, hi] = std::minmax_element(heights.begin(), heights.end());
     min_height_ = *lo;
     max_height_ = *hi;

@@ -32,7 +32,7 @@ struct TerrainOrigin {
     TerrainKind kind = TerrainKind::flat;
     std::filesystem::path file;  // DEM only
     std::string description;     // one line: "DEM x.tif (1045 x 879, 5 m)", "synthetic, seed 3"
-    std::size_t nodata_replaced = 0;    // source pixels that were nodata (or NaN, infinite)
+    std::size_t nodata_replaced = 0;  // source pixels that were nodata (or NaN, infinite)
     std::size_t filled = 0;  // grid pixels given a fill height (holes, and a warp's corners)
     std::size_t negative_replaced = 0;  // pixels set from a negative value to 0 (reference grid)
 };
