@@ -3,6 +3,7 @@
 // test command runs every corpus (fuzz/corpus/, fuzz/regressions/) in seconds, under ASan and
 // UBSan in the sanitizer build.
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>

@@ -330,7 +330,8 @@ JsonlContents read_jsonl(const std::filesystem::path& path) {
             json record = json::parse(line, nullptr, false);
             const std::string problem = record_problem(record);
             if (!problem.empty()) {
-                const bool last = blank(std::string_view(text).substr(end + 1));
+                const bool last = std::string_view(text).substr(end + 1).find_first_not_of(
+                                      " \t\r\n") == std::string_view::npos;
                 if (last) {  // a complete but invalid last line: torn as well
                     contents.torn_tail = true;
                     break;

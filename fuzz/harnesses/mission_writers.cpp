@@ -157,7 +157,9 @@ void check_geojson(const Mission& m) {
 
 void check_kml(const Mission& m) {
     std::string errors;
-    const kmldom::ElementPtr root = kmldom::Parse(kml_text(m), &errors);
+    const std::string text = kml_text(m);
+    const kmldom::ElementPtr root = kmldom::Parse(text, &errors);
+    if (!root) std::fprintf(stderr, "libkml: %s\n", errors.c_str());
     STARLING_FUZZ_CHECK(root != nullptr);
     STARLING_FUZZ_CHECK(kmldom::AsKml(root) != nullptr);
 }

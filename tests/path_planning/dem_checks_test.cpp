@@ -163,8 +163,17 @@ TEST_CASE("zero, non-finite or mirrored pixel sizes are refused; rotated grids a
         spec.geotransform = gt;
         return write_geotiff(folder.path() / name, spec, plane);
     };
-    CHECK_THAT(error_of(with_gt("zero-x.tif", {500000, 0, 0, 4600000, 0, -30})),
-               Catch::Contains("zero-x.tif") && Catch::Contains("pixel size is zero"));
+    // GeoTIFF drops the CRS of a zero-width pixel; a VRT keeps both as written.
+    with_gt("plane.tif", {500000, 30, 0, 4600000, 0, -30});
+    const auto zero_x =
+        folder.write("zero-x.vrt",
+                     "<VRTDataset rasterXSize=\"20\" rasterYSize=\"10\"><SRS>EPSG:32633</SRS>"
+                     "<GeoTransform>500000, 0, 0, 4600000, 0, -30</GeoTransform>"
+                     "<VRTRasterBand dataType=\"Float32\" band=\"1\"><SimpleSource>"
+                     "<SourceFilename relativeToVRT=\"1\">plane.tif</SourceFilename>"
+                     "<SourceBand>1</SourceBand></SimpleSource></VRTRasterBand></VRTDataset>\n");
+    CHECK_THAT(error_of(zero_x),
+               Catch::Contains("zero-x.vrt") && Catch::Contains("pixel size is zero"));
     CHECK_THAT(error_of(with_gt("zero-y.tif", {500000, 30, 0, 4600000, 0, 0}),
                         {DemGrid::reference, std::nullopt}),
                Catch::Contains("zero-y.tif") && Catch::Contains("pixel size is zero"));
