@@ -27,11 +27,11 @@ using starling::testing::wait_for;
 
 namespace {
 
-// 2 problems x 2 algorithms x 20 runs of a few milliseconds each.
+// 2 problems x 2 algorithms x 40 runs of a few milliseconds each.
 const char* const experiment = R"(
 name: fault-test
 seed: 9
-runs: 20
+runs: 40
 termination: {iterations: 400}
 problems:
   - {name: sphere, label: sphere-6, dimension: 6}
@@ -40,13 +40,15 @@ algorithms:
   - {name: pso, population: 12}
   - {name: de, population: 12}
 )";
-constexpr std::size_t total_runs = 80;
+constexpr std::size_t total_runs = 160;
 
 std::map<std::uint64_t, json> records_by_index(const std::filesystem::path& dir) {
     std::map<std::uint64_t, json> out;
-    for (json& r : results::read_jsonl(dir / "runs.jsonl").records) {
+    results::JsonlContents contents = results::read_jsonl(dir / "runs.jsonl");
+    for (json& r : contents.records) {
         r.erase("wall_seconds");
-        out[r["index"].get<std::uint64_t>()] = std::move(r);
+        const auto index = r.at("index").get<std::uint64_t>();
+        out[index] = std::move(r);
     }
     return out;
 }
@@ -95,11 +97,11 @@ TEST_CASE("SIGKILL at 20 random points, resumed each time, ends with the uninter
         ++attempts;
         const std::size_t before = lines_in(out / "runs.jsonl");
         const pid_t child = spawn_starling(s.run_args(out, std::filesystem::exists(out)));
-        // A kill point: after 0 to 2 more finished runs, then 0 to 15 ms more; 0 runs means any
+        // A kill point: after 0 or 1 more finished run, then 0 to 10 ms more; 0 runs means any
         // time from start-up on (reading the directory, the first run).
-        const std::size_t more = std::uniform_int_distribution<std::size_t>(0, 2)(random);
+        const std::size_t more = std::uniform_int_distribution<std::size_t>(0, 1)(random);
         const auto delay =
-            std::chrono::microseconds(std::uniform_int_distribution<int>(0, 15000)(random));
+            std::chrono::microseconds(std::uniform_int_distribution<int>(0, 10000)(random));
         const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
         int status = 0;
         bool exited = false;
