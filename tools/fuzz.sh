@@ -30,7 +30,7 @@ for name in "${harnesses[@]}"; do
   seeds=("fuzz/corpus/$name")
   [ -d "fuzz/regressions/$name" ] && seeds+=("fuzz/regressions/$name")
   echo "== $name: $seconds s =="
-  if ! nice -n 10 "build/fuzz/fuzz_$name" "$work" "${seeds[@]}" \
+  if ! nice -n 10 "build/fuzz/fuzz/fuzz_$name" "$work" "${seeds[@]}" \
       -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 -max_len=65536 \
       -artifact_prefix="$findings/" -print_final_stats=1 2>"build/fuzz/$name.log"; then
     status=1

@@ -267,7 +267,9 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
         for (std::size_t p = 0; p < prototypes.size(); ++p)
             results::write_file_atomically(
                 *dir / "problems" / results::problem_file_name(experiment.problems[p].label),
-                results::problem_description(experiment.problems[p], prototypes[p]).dump(2) + "\n");
+                results::problem_description(experiment.problems[p], prototypes[p])
+                        .dump(2, ' ', false, json::error_handler_t::replace) +
+                    "\n");
         if (existing.started.empty()) existing.started = utc_now();
     }
     outcome.runs_done_before = existing.records.size();
@@ -284,7 +286,9 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
     if (dir)
         results::write_file_atomically(
             *dir / "manifest.json",
-            results::manifest(experiment, threads, existing.started, std::nullopt).dump(2) + "\n");
+            results::manifest(experiment, threads, existing.started, std::nullopt)
+                    .dump(2, ' ', false, json::error_handler_t::replace) +
+                "\n");
 
     ProgressReport progress(options.log, options.progress, specs.size(), outcome.runs_done_before);
     std::atomic<std::size_t> next{0};
@@ -384,7 +388,9 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
         results::write_file_atomically(*dir / "runs.csv", results::csv_from_records(all.records));
         results::write_file_atomically(
             *dir / "manifest.json",
-            results::manifest(experiment, threads, existing.started, utc_now()).dump(2) + "\n");
+            results::manifest(experiment, threads, existing.started, utc_now())
+                    .dump(2, ' ', false, json::error_handler_t::replace) +
+                "\n");
     }
     std::sort(records.begin(), records.end(),
               [](const RunRecord& a, const RunRecord& b) { return a.spec.index < b.spec.index; });

@@ -42,7 +42,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         STARLING_FUZZ_CHECK(!e.problems.empty() && !e.algorithms.empty());
         STARLING_FUZZ_CHECK(e.runs >= 1 && e.trace_every >= 1);
         check_experiment(e, registry());
-        (void)to_json(e).dump();
+        // As the manifest is written (framework/src/runner.cpp): any bytes in a label or a
+        // name are replaced, never an exception (found by this harness).
+        (void)to_json(e).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
     });
     return 0;
 }

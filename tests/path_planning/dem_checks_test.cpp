@@ -177,6 +177,10 @@ TEST_CASE("zero, non-finite or mirrored pixel sizes are refused; rotated grids a
     CHECK_THAT(error_of(with_gt("zero-y.tif", {500000, 30, 0, 4600000, 0, 0}),
                         {DemGrid::reference, std::nullopt}),
                Catch::Contains("zero-y.tif") && Catch::Contains("pixel size is zero"));
+    CHECK_THAT(error_of(with_gt("huge-pixel.tif", {500000, 3.5e30, 0, 4600000, 0, -30})),
+               Catch::Contains("huge-pixel.tif") && Catch::Contains("between 1 mm and 100 km"));
+    CHECK_THAT(error_of(with_gt("thin-pixel.tif", {500000, 30, 0, 4600000, 0, -0.001})),
+               Catch::Contains("thin-pixel.tif") && Catch::Contains("1000 times longer"));
     CHECK_THAT(error_of(with_gt("east-west.tif", {500000, -30, 0, 4600000, 0, -30})),
                Catch::Contains("east-west.tif") && Catch::Contains("pixel size is -30 x -30"));
     CHECK_THAT(error_of(with_gt("south-up.tif", {500000, 30, 0, 4600000, 0, 30})),

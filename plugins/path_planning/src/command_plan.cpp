@@ -98,7 +98,9 @@ void write_outputs(const std::filesystem::path& folder, const AnyProblem& proble
                            p["y"].get<double>(), p["agl"].get<double>(), amsl);
     }
     results::write_file_atomically(folder / "path.csv", csv);
-    results::write_file_atomically(folder / "plan.json", plan.dump(2) + "\n");
+    results::write_file_atomically(
+        folder / "plan.json",
+        plan.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     results::write_file_atomically(
         folder / "problem.json",
         nlohmann::json{{"name", problem.name()}, {"metadata", problem.metadata()}}.dump() + "\n");

@@ -356,6 +356,16 @@ std::shared_ptr<const Terrain> read_dem(const fs::path& file, const DemOptions& 
     origin.filled = filled;
     const double spacing_x = metric ? gt[1] : std::hypot(gt[1], gt[4]);
     const double spacing_y = metric ? -gt[5] : std::hypot(gt[2], gt[5]);
+    // A metric pixel is between a millimetre and 100 km, and at most 1000 times longer one way
+    // than the other: anything else is a broken geotransform, whose map the path costs would
+    // sample at absurd counts (found by fuzzing: fuzz/regressions/dem_loader/).
+    if (metric &&
+        !(spacing_x >= 1e-3 && spacing_x <= 1e5 && spacing_y >= 1e-3 && spacing_y <= 1e5 &&
+          spacing_x <= 1e3 * spacing_y && spacing_y <= 1e3 * spacing_x))
+        fail(file, fmt::format("its pixels are {:.6g} x {:.6g} m: a DEM's pixel is between 1 mm "
+                               "and 100 km and at most 1000 times longer one way than the "
+                               "other; its geotransform is broken",
+                               spacing_x, spacing_y));
     if (metric) {
         geo.geotransform = gt;
         geo.origin_easting = gt[0] + 0.5 * gt[1];
