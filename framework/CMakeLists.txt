@@ -13,12 +13,20 @@ add_library(starling_framework SHARED
   src/parameters.cpp
   src/registry.cpp
   src/encoding.cpp
+  src/constraints.cpp
+  src/problem.cpp
+  src/run_settings.cpp
   src/run.cpp
   src/solve.cpp
   src/memory_limits.cpp
   src/plugin_loader.cpp
   src/experiment.cpp
   src/runner.cpp
+  src/run_matrix.cpp
+  src/results_directory.cpp
+  src/shard.cpp
+  src/merge.cpp
+  src/mpi_environment.cpp
   src/progress.cpp
   src/results.cpp
   src/statistics.cpp
@@ -46,3 +54,9 @@ set_target_properties(starling_framework PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_features(starling_framework PUBLIC cxx_std_20)
+
+# The MPI runner, in its own library so that nothing else includes mpi.h; built when MPI is
+# found (STARLING_WITH_MPI, on by default), never required.
+if(STARLING_MPI_FOUND)
+  add_subdirectory(mpi)
+endif()

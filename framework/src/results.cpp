@@ -102,6 +102,7 @@ json run_record(const Experiment& experiment, const RunSpec& spec, const RunResu
     record["seed"] = spec.seed;
     record["best_fitness"] = number_or_null(result.best_fitness);
     record["feasible"] = result.evaluation.feasible;
+    record["violation"] = number_or_null(result.evaluation.violation);
     record["terms"] = terms;
     record["solution"] = result.solution;
     record["genotype"] = numbers(result.best_genotype);
@@ -124,10 +125,10 @@ std::string csv_from_records(std::vector<json> records) {
             for (const auto& [name, value] : r["terms"].items())
                 term_names.insert(name);
 
-    static const char* columns[] = {"index",       "problem",     "algorithm",  "algorithm_name",
-                                    "encoding",    "run",         "seed",       "best_fitness",
-                                    "feasible",    "evaluations", "iterations", "stop_reason",
-                                    "wall_seconds"};
+    static const char* columns[] = {"index",       "problem",     "algorithm",   "algorithm_name",
+                                    "encoding",    "run",         "seed",        "best_fitness",
+                                    "feasible",    "violation",   "evaluations", "iterations",
+                                    "stop_reason", "wall_seconds"};
     std::string out;
     for (std::size_t i = 0; i < std::size(columns); ++i) {
         if (i) out += ',';
@@ -303,7 +304,7 @@ std::string record_problem(const json& record) {
 
 }  // namespace
 
-JsonlContents read_jsonl(const std::filesystem::path& path) {
+JsonlContents read_jsonl(const std::filesystem::path& path, bool keep_lines) {
     JsonlContents contents;
     if (!std::filesystem::exists(path)) return contents;
     std::ifstream in(path, std::ios::binary);
@@ -353,6 +354,7 @@ JsonlContents read_jsonl(const std::filesystem::path& path) {
                     path.string(), line_number, std::get<2>(key), std::get<0>(key),
                     std::get<1>(key), where->second));
             contents.records.push_back(std::move(record));
+            if (keep_lines) contents.lines.push_back(text.substr(start, end + 1 - start));
         }
         start = end + 1;
         contents.valid_bytes = start;
@@ -444,6 +446,7 @@ ResultSet read_results(const std::filesystem::path& directory, const ReadOptions
     };
     set.values = shape(0.0);
     set.feasible = shape(char(0));
+    set.violations = shape(0.0);
     set.present = shape(char(0));
 
     std::map<std::string, std::size_t> problem_index, algorithm_index;
@@ -481,6 +484,9 @@ ResultSet read_results(const std::filesystem::path& directory, const ReadOptions
         present = 1;
         set.values[p->second][a->second][run] = value;
         set.feasible[p->second][a->second][run] = r.value("feasible", false) ? 1 : 0;
+        if (const auto v = r.find("violation"); v != r.end())
+            set.violations[p->second][a->second][run] =
+                v->is_number() ? v->get<double>() : std::numeric_limits<double>::infinity();
         ++set.records;
     }
     return set;

@@ -2,8 +2,15 @@
 # results directory, the statistics and the tables.
 starling_add_test(NAME experiments_tests
   SOURCES seed_test.cpp experiment_file_test.cpp statistics_test.cpp runner_test.cpp
-          resume_test.cpp tables_test.cpp limits_test.cpp
+          resume_test.cpp tables_test.cpp shard_merge_test.cpp limits_test.cpp
           damaged_results_test.cpp faults_test.cpp
   LIBRARIES starling::framework starling::algorithms yaml-cpp)
 # resume_test.cpp runs the real executable (STARLING_EXECUTABLE) and kills it.
 add_dependencies(experiments_tests starling)
+# mpirun -n K starling run: built when the executable has the MPI runner (framework/mpi).
+if(TARGET starling_mpi)
+  starling_add_test(NAME mpi_tests SOURCES mpi_test.cpp
+                    LIBRARIES starling::framework starling::algorithms yaml-cpp)
+  target_compile_definitions(mpi_tests PRIVATE MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(mpi_tests starling)
+endif()

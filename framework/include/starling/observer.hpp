@@ -25,14 +25,16 @@ struct RunInfo {
 struct Progress {
     std::uint64_t iteration = 0;
     std::uint64_t evaluations = 0;
-    double best_fitness = 0.0;
+    double best_fitness = 0.0;  // +inf while the best so far is infeasible
     double elapsed_seconds = 0.0;
+    double best_violation = 0.0;  // the best so far's constraint violation (0 when feasible)
 };
 
 struct TracePoint {
     std::uint64_t iteration = 0;
     std::uint64_t evaluations = 0;
     double best_fitness = 0.0;
+    double best_violation = 0.0;
 };
 
 struct RunResult;
@@ -55,7 +57,7 @@ class TraceRecorder final : public Observer {
     explicit TraceRecorder(std::size_t every = 1, std::size_t capacity = max_trace_points)
         : every_(every == 0 ? 1 : every), capacity_(capacity < 2 ? 2 : capacity) {}
     Verdict on_iteration(const Progress& p) override {
-        const TracePoint point{p.iteration, p.evaluations, p.best_fitness};
+        const TracePoint point{p.iteration, p.evaluations, p.best_fitness, p.best_violation};
         if (p.iteration % every_ == 0 && trace_.size() >= capacity_) thin();
         if (p.iteration % every_ == 0) {
             trace_.push_back(point);

@@ -79,11 +79,16 @@ struct JsonlContents {
     std::vector<nlohmann::json> records;  // in file order
     std::uintmax_t valid_bytes = 0;       // length of the file up to the end of the last good line
     bool torn_tail = false;               // the last line was incomplete and was dropped
+    // With keep_lines: each record's line as it is in the file, its newline included (records
+    // and lines share their positions).
+    std::vector<std::string> lines;
 };
-// Reads runs.jsonl. A last line without its newline, or a last line that is not valid JSON, is
-// a torn line: it is dropped and reported in torn_tail. An invalid line before the last is
-// corruption and throws starling::Error naming the line. A missing file reads as empty.
-JsonlContents read_jsonl(const std::filesystem::path& path);
+// Reads runs.jsonl by the rules of docs/results-format.md ("Reading runs.jsonl"), shared with
+// tools/report/starling_report/results.py. A last line without its newline, or a last line that
+// is not a run record, is a torn line: it is dropped and reported in torn_tail. A line before the
+// last that is not a run record, or a run repeated, is damage and throws starling::Error naming
+// the line. A missing file reads as empty.
+JsonlContents read_jsonl(const std::filesystem::path& path, bool keep_lines = false);
 
 nlohmann::json read_json_file(const std::filesystem::path& path);
 
@@ -99,6 +104,9 @@ struct ResultSet {
     // from present[p][a][r].
     std::vector<std::vector<std::vector<double>>> values;
     std::vector<std::vector<std::vector<char>>> feasible;
+    // The best solution's constraint violation per run (0 for feasible runs and for records
+    // written before violations were recorded).
+    std::vector<std::vector<std::vector<double>>> violations;
     std::vector<std::vector<std::vector<char>>> present;
     std::size_t records = 0;
     bool torn_tail = false;

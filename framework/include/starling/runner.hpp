@@ -10,6 +10,7 @@
 
 #include "starling/experiment.hpp"
 #include "starling/progress.hpp"
+#include "starling/shard.hpp"
 #include "starling/solve.hpp"
 
 #include <atomic>
@@ -35,6 +36,9 @@ struct RunnerOptions {
     // must hold the same experiment (its manifest's resolved experiment is compared). Without
     // resume, an existing non-empty directory is an error.
     bool resume = false;
+    // Run only this shard of the matrix (docs/cluster.md); its directory says so, and
+    // `starling merge` joins the shards' directories.
+    std::optional<Shard> shard;
     // Where progress goes, and how (see progress.hpp).
     std::ostream* log = nullptr;
     ProgressStyle progress = ProgressStyle::lines;
@@ -53,6 +57,8 @@ struct RunnerOutcome {
     std::size_t runs_done_before = 0;  // found finished in the directory (--resume)
     std::size_t runs_done_now = 0;
     bool dropped_torn_line = false;  // --resume found and dropped a torn last line
+    // What an MPI session before this one left in progress ("" for nothing).
+    std::string left_in_progress;
     double wall_seconds = 0.0;
     int interrupted = 0;  // the value of *interrupt that stopped the runner early, or 0
 };
