@@ -167,7 +167,7 @@ TEST_CASE("SIGINT and SIGTERM finish the line being written, say how to resume, 
     }
 }
 
-TEST_CASE("a full disk is a clear error that loses no finished run; --resume completes later",
+TEST_CASE("a full disk is a clear error that loses no finished run, and --resume completes later",
           "[experiments][faults]") {
     if (geteuid() != 0) {
         WARN("SKIPPED: the full-disk test mounts a small tmpfs, which needs root");
