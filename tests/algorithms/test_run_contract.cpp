@@ -105,7 +105,7 @@ TEST_CASE("optimizers stop once the target is reached", "[algorithms][terminatio
     CHECK(r.evaluations < 20000);
 }
 
-TEST_CASE("same seed, same run; another seed, another run", "[algorithms][reproducibility]") {
+TEST_CASE("same seed, same run, another seed, another run", "[algorithms][reproducibility]") {
     const Named a = any_algorithm();
     const AnyProblem problem = ShiftedSphere(10);
     const AnyOptimizer optimizer = make_algorithm(a.algorithm, a.parameters);

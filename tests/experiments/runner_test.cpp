@@ -272,7 +272,7 @@ TEST_CASE("damage that is not a torn last line is an error, not a silent loss",
     CHECK_THROWS_WITH(results::read_results(dir), Catch::Contains("line 2"));
 }
 
-TEST_CASE("a failing run names itself; the finished runs stay on disk", "[experiments][runner]") {
+TEST_CASE("a failing run names itself, the finished runs stay on disk", "[experiments][runner]") {
     const Registry registry = testing::test_registry();
     const Experiment e = testing::parse_text(
         "runs: 2\ntermination: {iterations: 3}\n"

@@ -150,7 +150,7 @@ TEST_CASE("the other tables and the tidy CSV", "[experiments][tables]") {
     CHECK_THROWS_WITH(parse_table_format("html"), Catch::Contains("markdown, latex or csv"));
 }
 
-TEST_CASE("metrics: fitness, error against the known optimum, a cost term; zero_below",
+TEST_CASE("metrics: fitness, error against the known optimum, a cost term, zero_below",
           "[experiments][tables]") {
     testing::TemporaryDirectory tmp;
     write_results(tmp.path());

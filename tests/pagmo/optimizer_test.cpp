@@ -64,7 +64,7 @@ TEST_CASE("every bridged algorithm spends exactly the evaluation budget, inside 
     }
 }
 
-TEST_CASE("same seed, same run; another seed, another run") {
+TEST_CASE("same seed, same run, another seed, another run") {
     const AnyProblem sphere = Sphere(3);
     for (const auto& name : pagmo_algorithm_names()) {
         INFO(name);
