@@ -29,6 +29,12 @@ add_library(starling_pagmo
   src/run_problem.cpp
   src/cec_problem.cpp
   src/algorithm_catalogue.cpp
+  src/catalogue/recipe_helpers.cpp
+  src/catalogue/swarms.cpp
+  src/catalogue/differential_evolution.cpp
+  src/catalogue/genetic_algorithm.cpp
+  src/catalogue/evolution_strategies.cpp
+  src/catalogue/harmony_search.cpp
   src/pagmo_optimizer.cpp
   src/register.cpp
 )
