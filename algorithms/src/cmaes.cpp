@@ -4,9 +4,11 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <utility>
 
 namespace starling::algorithms {
 
@@ -35,19 +37,20 @@ void end_generation(Run& run, bool& initialized) {
     }
 }
 
-// One CMA-ES from a fresh distribution with `lambda` offspring, until it converges (by one of
-// the stopping criteria in cmaes.hpp) or the run stops.
-Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_size,
-               bool& initialized) {
-    const auto n = Eigen::Index(run.dimension());
-    const auto lambda = Eigen::Index(lambda_size);
-    const Eigen::Index mu = lambda / 2;
-    const Bounds& box = run.bounds();
-    const Vector width = box.upper - box.lower;
-    Random& rng = run.random();
-    const double dn = double(n);
+// Strategy parameters for n coordinates and lambda offspring: Hansen (2016), table 1, positive
+// weights only.
+struct Strategy {
+    Eigen::Index n, lambda, mu;
+    Vector weights;  // recombination weights of the mu best, summing to 1
+    double mueff, cs, ds, cc, c1, cmu, chi_n;
+    std::uint64_t eigen_interval;  // generations between two eigendecompositions of C
+    std::size_t history_length;    // best values TolFun looks back on
+    Eigen::Index flat_rank;        // a value here equal to the best's: flat fitness
+};
 
-    // Strategy parameters: Hansen (2016), table 1, positive weights only.
+Strategy strategy_for(Eigen::Index n, Eigen::Index lambda) {
+    const Eigen::Index mu = lambda / 2;
+    const double dn = double(n);
     Vector weights(mu);
     for (Eigen::Index i = 0; i < mu; ++i)
         weights[i] = std::log((double(lambda) + 1.0) / 2.0) - std::log(double(i + 1));
@@ -66,135 +69,266 @@ Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda_siz
     const std::size_t history_length = 10 + std::size_t(std::ceil(30.0 * dn / double(lambda)));
     const auto flat_rank =
         std::min<Eigen::Index>(lambda - 1, Eigen::Index(std::ceil(0.7 * double(lambda))) - 1);
+    return {.n = n,
+            .lambda = lambda,
+            .mu = mu,
+            .weights = std::move(weights),
+            .mueff = mueff,
+            .cs = cs,
+            .ds = ds,
+            .cc = cc,
+            .c1 = c1,
+            .cmu = cmu,
+            .chi_n = chi_n,
+            .eigen_interval = eigen_interval,
+            .history_length = history_length,
+            .flat_rank = flat_rank};
+}
 
-    // State, in unit-cube coordinates.
-    Vector mean(n);
-    if (settings.random_start && run.initializes_from_problem()) {
-        Matrix start(n, 1);
-        run.initialize(start);
-        mean = ((start.col(0) - box.lower).array() / width.array()).matrix();
-    } else {
-        for (Eigen::Index d = 0; d < n; ++d)
-            mean[d] = settings.random_start ? rng.uniform() : 0.5;
+// One CMA-ES distribution from its start until it converges: its state, in unit-cube
+// coordinates, the scratch space of its generations (allocated once), and the steps of one
+// generation.
+class Distribution {
+  public:
+    Distribution(Run& run, const Cmaes::Settings& settings, std::size_t lambda_size);
+
+    // Samples lambda offspring, folds them into the box, evaluates and ranks them. False when
+    // the budget ran out mid-generation.
+    bool sample_and_evaluate();
+    // Whether the best of the generation is finite (its ranking carries information).
+    bool ranking_informative() const { return f_[order_[0]].informative(); }
+    // A generation with nothing finite: only sigma changes.
+    void adapt_step_without_ranking();
+    // TolX as checked after a generation with nothing finite.
+    bool step_below_tolerance() const {
+        return sigma_ * C_.diagonal().cwiseSqrt().maxCoeff() < settings_.tolerance_x;
     }
-    double sigma = settings.sigma0;
-    Vector ps = Vector::Zero(n), pc = Vector::Zero(n);
-    Matrix C = Matrix::Identity(n, n), B = Matrix::Identity(n, n),
-           inv_sqrt_C = Matrix::Identity(n, n);
-    Vector scale = Vector::Ones(n);  // square roots of C's eigenvalues
-    Eigen::SelfAdjointEigenSolver<Matrix> solver(n);
+    // Mean, evolution paths, covariance and step size from a generation with finite values.
+    void update(std::uint64_t generation);
+    // Every eigen_interval generations: B, scale and C^-1/2 from C. True when the decomposition
+    // failed or C is too ill-conditioned to go on (ConditionCov).
+    bool refresh_eigensystem(std::uint64_t generation);
+    // TolX, TolFun, NoEffectAxis, NoEffectCoord (Hansen 2016, appendix B.3); also records the
+    // generation's best for TolFun, so it runs once per updated generation.
+    bool meets_stopping_criteria(std::uint64_t generation);
 
-    Matrix Z(n, lambda), Y(n, lambda), G(n, lambda);
-    std::vector<Fitness> f(lambda_size);
-    std::vector<std::size_t> order;
-    Vector old_mean(n), y_w(n), step(n), step_weights(mu);
-    bool seen_finite = false;
-    std::deque<double> best_history;
+  private:
+    Vector initial_mean();
+    // The selected samples with finite values, and their weights renormalised (recombination
+    // ignores infinite ones: their rank carries no information).
+    Eigen::Index select_finite();
+    void move_mean(Eigen::Index selected);
+    // The evolution paths of sigma (ps) and of C (pc). Returns h_sigma: false when |ps| is so
+    // long that pc is held back (it then decays only).
+    bool update_paths(std::uint64_t generation);
+    void update_covariance(Eigen::Index selected, bool h_sigma);
+    void adapt_step_size();
 
+    Run& run_;
+    const Cmaes::Settings& settings_;
+    const Bounds& box_;
+    const Vector width_;
+    Random& rng_;
+    const Strategy s_;
+
+    // State.
+    Vector mean_;
+    double sigma_;
+    Vector ps_, pc_;
+    Matrix C_, B_, inv_sqrt_C_;
+    Vector scale_;  // square roots of C's eigenvalues
+    Eigen::SelfAdjointEigenSolver<Matrix> solver_;
+    bool seen_finite_ = false;
+    std::deque<double> best_history_;
+
+    // Scratch space of one generation.
+    Matrix Z_, Y_, G_;
+    std::vector<Fitness> f_;
+    std::vector<std::size_t> order_;
+    Vector old_mean_, y_w_, step_, step_weights_, spread_;
+    double step_mueff_ = 0.0;
+    double ps_norm_ = 0.0;
+};
+
+Distribution::Distribution(Run& run, const Cmaes::Settings& settings, std::size_t lambda_size)
+    : run_(run),
+      settings_(settings),
+      box_(run.bounds()),
+      width_(box_.upper - box_.lower),
+      rng_(run.random()),
+      s_(strategy_for(Eigen::Index(run.dimension()), Eigen::Index(lambda_size))),
+      mean_(initial_mean()),
+      sigma_(settings.sigma0),
+      ps_(Vector::Zero(s_.n)),
+      pc_(Vector::Zero(s_.n)),
+      C_(Matrix::Identity(s_.n, s_.n)),
+      B_(Matrix::Identity(s_.n, s_.n)),
+      inv_sqrt_C_(Matrix::Identity(s_.n, s_.n)),
+      scale_(Vector::Ones(s_.n)),
+      solver_(s_.n),
+      Z_(s_.n, s_.lambda),
+      Y_(s_.n, s_.lambda),
+      G_(s_.n, s_.lambda),
+      f_(lambda_size),
+      old_mean_(s_.n),
+      y_w_(s_.n),
+      step_(s_.n),
+      step_weights_(s_.mu),
+      spread_(s_.n) {}
+
+Vector Distribution::initial_mean() {
+    Vector mean(s_.n);
+    if (settings_.random_start && run_.initializes_from_problem()) {
+        Matrix start(s_.n, 1);
+        run_.initialize(start);
+        mean = ((start.col(0) - box_.lower).array() / width_.array()).matrix();
+    } else {
+        for (Eigen::Index d = 0; d < s_.n; ++d)
+            mean[d] = settings_.random_start ? rng_.uniform() : 0.5;
+    }
+    return mean;
+}
+
+bool Distribution::sample_and_evaluate() {
+    for (Eigen::Index k = 0; k < s_.lambda; ++k)
+        for (Eigen::Index d = 0; d < s_.n; ++d)
+            Z_(d, k) = rng_.normal();
+    Y_.noalias() = B_ * scale_.asDiagonal() * Z_;
+    for (Eigen::Index k = 0; k < s_.lambda; ++k)
+        for (Eigen::Index d = 0; d < s_.n; ++d) {
+            const double x = box_.lower[d] + width_[d] * fold(mean_[d] + sigma_ * Y_(d, k));
+            G_(d, k) = std::clamp(x, box_.lower[d], box_.upper[d]);
+        }
+    const std::size_t evaluated = run_.evaluate(G_, f_);
+    if (evaluated < std::size_t(s_.lambda)) return false;
+    detail::rank_by_fitness(f_, order_);
+    return true;
+}
+
+void Distribution::adapt_step_without_ranking() {
+    // Nothing finite: the ranking is arbitrary and carries no information, so the mean, the
+    // paths and C stay as they are. Before this distribution has seen a finite value the step
+    // grows (flat-fitness rule) until the folded samples cover the box; after, the samples
+    // overshot the feasible region and the step shrinks.
+    const double factor = std::exp(0.2 + s_.cs / s_.ds);
+    sigma_ = seen_finite_ ? sigma_ / factor : std::min(sigma_ * factor, max_sigma);
+}
+
+void Distribution::update(std::uint64_t generation) {
+    seen_finite_ = true;
+    const Eigen::Index selected = select_finite();
+    move_mean(selected);
+    const bool h_sigma = update_paths(generation);
+    update_covariance(selected, h_sigma);
+    adapt_step_size();
+}
+
+Eigen::Index Distribution::select_finite() {
+    Eigen::Index selected = 0;
+    while (selected < s_.mu && f_[order_[std::size_t(selected)]].informative())
+        ++selected;
+    step_weights_.head(selected) = s_.weights.head(selected) / s_.weights.head(selected).sum();
+    step_mueff_ = 1.0 / step_weights_.head(selected).squaredNorm();
+    return selected;
+}
+
+void Distribution::move_mean(Eigen::Index selected) {
+    old_mean_ = mean_;
+    y_w_.setZero();
+    for (Eigen::Index i = 0; i < selected; ++i)
+        y_w_ += step_weights_[i] * Y_.col(Eigen::Index(order_[std::size_t(i)]));
+    mean_ = old_mean_ + sigma_ * y_w_;
+}
+
+bool Distribution::update_paths(std::uint64_t generation) {
+    const double cs = s_.cs, cc = s_.cc;
+    ps_ = (1.0 - cs) * ps_ + std::sqrt(cs * (2.0 - cs) * step_mueff_) * (inv_sqrt_C_ * y_w_);
+    ps_norm_ = ps_.norm();
+    const bool h_sigma =
+        ps_norm_ / std::sqrt(1.0 - std::pow(1.0 - cs, 2.0 * double(generation + 1))) <
+        (1.4 + 2.0 / (double(s_.n) + 1.0)) * s_.chi_n;
+    pc_ = (1.0 - cc) * pc_;
+    if (h_sigma) pc_ += std::sqrt(cc * (2.0 - cc) * step_mueff_) * y_w_;
+    return h_sigma;
+}
+
+void Distribution::update_covariance(Eigen::Index selected, bool h_sigma) {
+    const double stall = h_sigma ? 0.0 : s_.c1 * s_.cc * (2.0 - s_.cc);
+    C_ *= 1.0 - s_.c1 - s_.cmu + stall;
+    C_.noalias() += s_.c1 * pc_ * pc_.transpose();
+    for (Eigen::Index i = 0; i < selected; ++i) {
+        const auto y = Y_.col(Eigen::Index(order_[std::size_t(i)]));
+        C_.noalias() += (s_.cmu * step_weights_[i]) * y * y.transpose();
+    }
+}
+
+void Distribution::adapt_step_size() {
+    sigma_ *= std::exp(std::min(1.0, (s_.cs / s_.ds) * (ps_norm_ / s_.chi_n - 1.0)));
+    const Fitness& best = f_[order_[0]];
+    if (best == f_[order_[std::size_t(s_.flat_rank)]]) sigma_ *= std::exp(0.2 + s_.cs / s_.ds);
+    sigma_ = std::min(sigma_, max_sigma);
+}
+
+bool Distribution::refresh_eigensystem(std::uint64_t generation) {
+    if ((generation + 1) % s_.eigen_interval != 0) return false;
+    // C is exactly symmetric: every update adds products y_i y_j and y_j y_i alike.
+    solver_.compute(C_);
+    if (solver_.info() != Eigen::Success || !solver_.eigenvalues().allFinite()) return true;
+    const double largest = solver_.eigenvalues().maxCoeff();
+    scale_ = solver_.eigenvalues().cwiseMax(largest / max_condition).cwiseSqrt();
+    B_ = solver_.eigenvectors();
+    inv_sqrt_C_.noalias() = B_ * scale_.cwiseInverse().asDiagonal() * B_.transpose();
+    return !(largest > 0.0) || solver_.eigenvalues().minCoeff() * max_condition < largest;
+}
+
+bool Distribution::meets_stopping_criteria(std::uint64_t generation) {
+    bool converged = false;
+    spread_ = C_.diagonal().cwiseSqrt();
+    if (sigma_ * std::max(pc_.cwiseAbs().maxCoeff(), spread_.maxCoeff()) < settings_.tolerance_x)
+        converged = true;  // TolX
+    // TolFun looks at costs, so only at generations that are feasible throughout (tier 0 of
+    // the constraint rule); an infeasible best enters the history as +inf.
+    const double infinity = std::numeric_limits<double>::infinity();
+    const Fitness& best = f_[order_[0]];
+    const Fitness& worst = f_[order_.back()];
+    best_history_.push_back(best.tier == 0 ? best.value : infinity);
+    if (best_history_.size() > s_.history_length) best_history_.pop_front();
+    if (best_history_.size() == s_.history_length && worst.tier == 0 && worst.informative()) {
+        const auto [lo, hi] = std::minmax_element(best_history_.begin(), best_history_.end());
+        const double range = std::max(*hi, worst.value) - std::min(*lo, best.value);
+        if (std::isfinite(*hi) && range < settings_.tolerance_fun) converged = true;  // TolFun
+    }
+    const Eigen::Index axis = Eigen::Index(generation % std::uint64_t(s_.n));
+    step_ = mean_ + 0.1 * sigma_ * scale_[axis] * B_.col(axis);
+    if ((step_.array() == mean_.array()).all()) converged = true;  // NoEffectAxis
+    if (((mean_ + 0.2 * sigma_ * spread_).array() == mean_.array()).any())
+        converged = true;  // NoEffectCoord
+    return converged;
+}
+
+// One CMA-ES from a fresh distribution with `lambda` offspring, until it converges (by one of
+// the stopping criteria in cmaes.hpp) or the run stops.
+Outcome evolve(Run& run, const Cmaes::Settings& settings, std::size_t lambda, bool& initialized) {
+    Distribution distribution(run, settings, lambda);
     for (std::uint64_t generation = 0;; ++generation) {
-        // Sample, fold into the box, evaluate.
-        for (Eigen::Index k = 0; k < lambda; ++k)
-            for (Eigen::Index d = 0; d < n; ++d)
-                Z(d, k) = rng.normal();
-        Y.noalias() = B * scale.asDiagonal() * Z;
-        for (Eigen::Index k = 0; k < lambda; ++k)
-            for (Eigen::Index d = 0; d < n; ++d) {
-                const double x = box.lower[d] + width[d] * fold(mean[d] + sigma * Y(d, k));
-                G(d, k) = std::clamp(x, box.lower[d], box.upper[d]);
-            }
-        const std::size_t evaluated = run.evaluate(G, f);
-        if (evaluated < std::size_t(lambda)) {  // the budget ran out mid-generation
+        if (!distribution.sample_and_evaluate()) {  // the budget ran out mid-generation
             end_generation(run, initialized);
             return Outcome::run_stopped;
         }
-        detail::rank_by_fitness(f, order);
-        if (!f[order[0]].informative()) {
-            // Nothing finite: the ranking is arbitrary and carries no information, so the
-            // mean, the paths and C stay as they are. Before this distribution has seen a
-            // finite value the step grows (flat-fitness rule) until the folded samples cover
-            // the box; after, the samples overshot the feasible region and the step shrinks.
-            const double factor = std::exp(0.2 + cs / ds);
-            sigma = seen_finite ? sigma / factor : std::min(sigma * factor, max_sigma);
+        if (!distribution.ranking_informative()) {
+            distribution.adapt_step_without_ranking();
             end_generation(run, initialized);
             if (run.should_stop()) return Outcome::run_stopped;
-            if (sigma * C.diagonal().cwiseSqrt().maxCoeff() < settings.tolerance_x)
-                return Outcome::converged;  // TolX
+            if (distribution.step_below_tolerance()) return Outcome::converged;  // TolX
             continue;
         }
-        seen_finite = true;
-
-        // Mean, evolution paths, covariance, step size. Recombination uses the selected
-        // samples with finite values only (an infinite one carries no ranking information),
-        // their weights renormalised.
-        Eigen::Index selected = 0;
-        while (selected < mu && f[order[std::size_t(selected)]].informative())
-            ++selected;
-        step_weights.head(selected) = weights.head(selected) / weights.head(selected).sum();
-        const double step_mueff = 1.0 / step_weights.head(selected).squaredNorm();
-        old_mean = mean;
-        y_w.setZero();
-        for (Eigen::Index i = 0; i < selected; ++i)
-            y_w += step_weights[i] * Y.col(Eigen::Index(order[std::size_t(i)]));
-        mean = old_mean + sigma * y_w;
-        ps = (1.0 - cs) * ps + std::sqrt(cs * (2.0 - cs) * step_mueff) * (inv_sqrt_C * y_w);
-        const double ps_norm = ps.norm();
-        const bool h_sigma =
-            ps_norm / std::sqrt(1.0 - std::pow(1.0 - cs, 2.0 * double(generation + 1))) <
-            (1.4 + 2.0 / (dn + 1.0)) * chi_n;
-        pc = (1.0 - cc) * pc;
-        if (h_sigma) pc += std::sqrt(cc * (2.0 - cc) * step_mueff) * y_w;
-        const double stall = h_sigma ? 0.0 : c1 * cc * (2.0 - cc);
-        C *= 1.0 - c1 - cmu + stall;
-        C.noalias() += c1 * pc * pc.transpose();
-        for (Eigen::Index i = 0; i < selected; ++i) {
-            const auto y = Y.col(Eigen::Index(order[std::size_t(i)]));
-            C.noalias() += (cmu * step_weights[i]) * y * y.transpose();
-        }
-        sigma *= std::exp(std::min(1.0, (cs / ds) * (ps_norm / chi_n - 1.0)));
-        const Fitness& best = f[order[0]];
-        if (best == f[order[std::size_t(flat_rank)]]) sigma *= std::exp(0.2 + cs / ds);
-        sigma = std::min(sigma, max_sigma);
-
-        bool converged = false;
-        if ((generation + 1) % eigen_interval == 0) {
-            // C is exactly symmetric: every update adds products y_i y_j and y_j y_i alike.
-            solver.compute(C);
-            if (solver.info() != Eigen::Success || !solver.eigenvalues().allFinite()) {
-                converged = true;
-            } else {
-                const double largest = solver.eigenvalues().maxCoeff();
-                scale = solver.eigenvalues().cwiseMax(largest / max_condition).cwiseSqrt();
-                B = solver.eigenvectors();
-                inv_sqrt_C.noalias() = B * scale.cwiseInverse().asDiagonal() * B.transpose();
-                if (!(largest > 0.0) || solver.eigenvalues().minCoeff() * max_condition < largest)
-                    converged = true;  // ConditionCov
-            }
-        }
-
-        // Stopping criteria of one distribution (Hansen 2016, appendix B.3).
-        const Vector spread = C.diagonal().cwiseSqrt();
-        if (sigma * std::max(pc.cwiseAbs().maxCoeff(), spread.maxCoeff()) < settings.tolerance_x)
-            converged = true;  // TolX
-        // TolFun looks at costs, so only at generations that are feasible throughout (tier 0 of
-        // the constraint rule); an infeasible best enters the history as +inf.
-        const double infinity = std::numeric_limits<double>::infinity();
-        const Fitness& worst = f[order.back()];
-        best_history.push_back(best.tier == 0 ? best.value : infinity);
-        if (best_history.size() > history_length) best_history.pop_front();
-        if (best_history.size() == history_length && worst.tier == 0 && worst.informative()) {
-            const auto [lo, hi] = std::minmax_element(best_history.begin(), best_history.end());
-            const double range = std::max(*hi, worst.value) - std::min(*lo, best.value);
-            if (std::isfinite(*hi) && range < settings.tolerance_fun) converged = true;  // TolFun
-        }
-        const Eigen::Index axis = Eigen::Index(generation % std::uint64_t(n));
-        step = mean + 0.1 * sigma * scale[axis] * B.col(axis);
-        if ((step.array() == mean.array()).all()) converged = true;  // NoEffectAxis
-        if (((mean + 0.2 * sigma * spread).array() == mean.array()).any())
-            converged = true;  // NoEffectCoord
-
+        distribution.update(generation);
+        // Both checks run every generation: the second records the best for TolFun.
+        const bool degenerate = distribution.refresh_eigensystem(generation);
+        const bool converged = distribution.meets_stopping_criteria(generation);
         end_generation(run, initialized);
         if (run.should_stop()) return Outcome::run_stopped;
-        if (converged) return Outcome::converged;
+        if (degenerate || converged) return Outcome::converged;
     }
 }
 
