@@ -11,6 +11,7 @@ option(STARLING_WERROR "Treat warnings as errors" OFF)
 option(STARLING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STARLING_BUILD_TESTS "Build the test suite" ON)
 option(STARLING_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(STARLING_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; the fuzz preset)" OFF)
 option(STARLING_WITH_MPI "Build the MPI runner (mpirun -n K starling run) when MPI is found" ON)
 
 # Warnings for our own targets only (third-party headers are included as SYSTEM by their targets).
@@ -26,6 +27,10 @@ if(STARLING_SANITIZE)
   # malloc both return 16-byte-aligned blocks on 64-bit Linux: say so, for every target alike.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(STARLING_FUZZ)
+  # Coverage for libFuzzer in every target; only the harnesses link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -69,6 +74,9 @@ if(STARLING_BUILD_TESTS)
 endif()
 if(STARLING_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(STARLING_BUILD_TESTS OR STARLING_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # --- installation: headers, libraries, the executable, built-in plugins, a CMake package ---

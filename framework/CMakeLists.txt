@@ -18,7 +18,10 @@ add_library(starling_framework SHARED
   src/run_settings.cpp
   src/run.cpp
   src/solve.cpp
+  src/memory_limits.cpp
   src/plugin_loader.cpp
+  src/yaml_reading.cpp
+  src/metric.cpp
   src/experiment.cpp
   src/runner.cpp
   src/run_matrix.cpp

@@ -9,7 +9,10 @@
 #include <fmt/format.h>
 #include <boost/program_options.hpp>
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <atomic>
 
 #include <iostream>
 #include <sstream>
@@ -17,6 +20,29 @@
 namespace po = boost::program_options;
 
 namespace starling::cli {
+
+namespace {
+
+// SIGINT (Ctrl-C) and SIGTERM: the first asks the runner to stop cleanly (a line being written
+// is finished; runs in progress are dropped and redone by --resume); the handler then resets,
+// so a second one ends the process at once (at worst a torn last line, which --resume drops).
+std::atomic<int> stop_signal{0};
+
+extern "C" void request_stop(int signal) {
+    stop_signal.store(signal);
+}
+
+void catch_stop_signals() {
+    static_assert(std::atomic<int>::is_always_lock_free);
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND | SA_RESTART;
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+}
+
+}  // namespace
 
 RunArguments read_run_arguments(const std::vector<std::string>& args) {
     po::options_description options(
@@ -133,7 +159,7 @@ int command_run(const std::vector<std::string>& args, const Registry& registry) 
             experiment.algorithms.size(), experiment.runs);
         return 0;
     }
-    const RunnerOptions runner = runner_options(a, experiment);
+    RunnerOptions runner = runner_options(a, experiment);
     const std::size_t total = expand_runs(experiment).size();
     fmt::print(
         "starling run: experiment '{}', {} runs ({} problems x {} algorithms x {}){}, "
@@ -144,7 +170,25 @@ int command_run(const std::vector<std::string>& args, const Registry& registry) 
                 : "",
         runner.output_directory->string());
     std::fflush(stdout);
+
+    catch_stop_signals();
+    runner.interrupt = &stop_signal;
     const RunnerOutcome outcome = run_experiment_matrix(experiment, registry, runner);
+    if (outcome.interrupted) {
+        const int signal = outcome.interrupted;
+        const std::size_t in_scope = a.shard ? a.shard->size(total) : total;
+        std::cerr << fmt::format(
+            "\nstarling run: stopped by {} after {} of {} runs ({} done now); they are kept in "
+            "{}.\nContinue with: starling run {} --out {}{} --resume\n",
+            signal == SIGINT    ? "SIGINT (Ctrl-C)"
+            : signal == SIGTERM ? "SIGTERM"
+                                : "a signal",
+            outcome.runs_done_before + outcome.runs_done_now, in_scope, outcome.runs_done_now,
+            runner.output_directory->string(), a.experiment.string(),
+            runner.output_directory->string(),
+            a.shard ? " --shard " + a.shard->describe() : std::string());
+        return 128 + signal;
+    }
     print_run_outcome(outcome, *runner.output_directory,
                       runner_threads(runner.threads, outcome.runs_done_now), "");
     return 0;

@@ -15,14 +15,21 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 namespace {
 
 // A plugin that fails to load is reported and skipped: `list` and `--help` keep working, and a
 // command that needs one of its components fails with an unknown-name error after this one.
-bool try_load(const std::filesystem::path& file, starling::Registry& registry) {
+// Plugins from outside the installation (--plugin, STARLING_PLUGIN_PATH, a YAML `plugins:`
+// list) run someone's code: each is named on stderr, with its path, as it loads.
+bool try_load(const std::filesystem::path& file, starling::Registry& registry,
+              bool announce = true) {
     try {
-        starling::load_plugin(file, registry);
+        const auto loaded = starling::load_plugin(file, registry);
+        if (loaded && announce)
+            std::cerr << "starling: loaded plugin '" << loaded->name << "' (built for starling "
+                      << loaded->framework_version << ") from " << loaded->path << "\n";
         return true;
     } catch (const std::exception& e) {
         std::cerr << "starling: " << e.what() << "\n";
@@ -37,7 +44,7 @@ bool try_load(const std::filesystem::path& file, starling::Registry& registry) {
 bool load_plugins(std::vector<std::string>& args, starling::Registry& registry) {
     bool all_loaded = true;
     for (const auto& file : starling::plugin_files_in(starling::builtin_plugin_directory()))
-        all_loaded &= try_load(file, registry);
+        all_loaded &= try_load(file, registry, false);
     for (const auto& dir : starling::plugin_path_from_environment())
         for (const auto& file : starling::plugin_files_in(dir))
             all_loaded &= try_load(file, registry);
@@ -128,6 +135,14 @@ int main(int argc, char** argv) {
         std::cerr << "starling " << command << ": " << e.what() << " (see starling " << command
                   << " --help)\n";
         return 2;
+    } catch (const std::bad_alloc&) {
+        // The last resort: sizes a user writes are checked before memory is taken, so this is
+        // a machine short of memory (or a limit set too low by the system).
+        std::cerr << "starling " << command
+                  << ": out of memory (the system refused an allocation); finished runs are kept "
+                     "in the results directory: free memory, use fewer --threads or a smaller "
+                     "population, then run again (with --resume for an experiment)\n";
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "starling " << command << ": " << e.what() << "\n";
         return 1;

@@ -3,7 +3,10 @@
 #include "starling/run_settings.hpp"
 
 #include "starling/error.hpp"
+#include "starling/memory_limits.hpp"
+#include "starling/metric.hpp"
 #include "starling/random.hpp"
+#include "starling/yaml_reading.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -16,45 +19,12 @@ namespace starling {
 
 namespace {
 
-YAML::Node load_yaml_file(const std::filesystem::path& file) {
-    if (!std::filesystem::exists(file)) throw ConfigError({file.string(), ""}, "file not found");
-    try {
-        return YAML::LoadFile(file.string());
-    } catch (const YAML::Exception& e) {
-        throw ConfigError({file.string(), ""},
-                          fmt::format("not valid YAML (line {}, column {}): {}", e.mark.line + 1,
-                                      e.mark.column + 1, e.msg));
-    }
-}
-
-void require_map(const YAML::Node& node, const ConfigLocation& where) {
-    if (!node.IsMap()) throw ConfigError(where, "expected a mapping of keys to values");
-}
-
-void check_keys(const YAML::Node& node, const std::set<std::string>& allowed,
-                const ConfigLocation& where) {
-    for (const auto& kv : node) {
-        const std::string key = kv.first.as<std::string>();
-        if (!allowed.count(key))
-            throw ConfigError(where.child(key), fmt::format("unknown key; expected one of: {}",
-                                                            fmt::join(allowed, ", ")));
-    }
-}
-
-std::string scalar(const YAML::Node& node, const ConfigLocation& where) {
-    if (!node.IsScalar()) throw ConfigError(where, "expected a single value");
-    return node.Scalar();
-}
-
-template <class T>
-T number(const YAML::Node& node, const ConfigLocation& where, const char* expected) {
-    const std::string text = scalar(node, where);
-    try {
-        return node.as<T>();
-    } catch (const YAML::Exception&) {
-        throw ConfigError(where, fmt::format("cannot read '{}' as {}", text, expected));
-    }
-}
+using yaml::check_keys;
+using yaml::key_text;
+using yaml::number;
+using yaml::require_map;
+using yaml::scalar;
+using yaml::whole_number;
 
 // Splits a component's YAML map into its reserved keys and its parameters, converting each
 // parameter to the type its spec asks for.
@@ -64,7 +34,7 @@ std::map<std::string, ParameterValue> read_parameters(const YAML::Node& node,
                                                       const ConfigLocation& where) {
     std::map<std::string, ParameterValue> given;
     for (const auto& kv : node) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = key_text(kv.first, where);
         if (reserved.count(key)) continue;
         const ParameterSpec* spec = info.find(key);
         if (!spec) {
@@ -112,24 +82,6 @@ void ensure_unique_labels(const std::vector<std::string>& labels, const std::str
                                           labels[i]));
 }
 
-// A whole number >= minimum, read exactly (seeds use all 64 bits, so no detour through double).
-std::uint64_t whole_number(const YAML::Node& node, const ConfigLocation& where,
-                           std::uint64_t minimum) {
-    const std::string text = scalar(node, where);
-    const std::string expected = fmt::format("expected a whole number >= {}", minimum);
-    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-        throw ConfigError(where, fmt::format("{}, got '{}'", expected, text));
-    std::uint64_t value = 0;
-    try {
-        std::size_t used = 0;
-        value = std::stoull(text, &used, 10);
-    } catch (const std::exception&) {
-        throw ConfigError(where, fmt::format("{} below 2^64, got '{}'", expected, text));
-    }
-    if (value < minimum) throw ConfigError(where, fmt::format("{}, got '{}'", expected, text));
-    return value;
-}
-
 StatisticsSettings parse_statistics(const YAML::Node& node, const ConfigLocation& where,
                                     const std::vector<AlgorithmSetup>& algorithms) {
     StatisticsSettings s;
@@ -160,10 +112,8 @@ StatisticsSettings parse_statistics(const YAML::Node& node, const ConfigLocation
     if (node["metric"]) {
         const auto w = where.child("metric");
         s.metric = scalar(node["metric"], w);
-        const bool term = s.metric.rfind("term:", 0) == 0 && s.metric.size() > 5;
-        if (s.metric != "fitness" && s.metric != "error" && !term)
-            throw ConfigError(
-                w, fmt::format("expected fitness, error or term:<name>, got '{}'", s.metric));
+        if (!Metric::parse(s.metric))
+            throw ConfigError(w, fmt::format("expected {}, got '{}'", metric_choices, s.metric));
     }
     if (node["zero_below"]) {
         const auto w = where.child("zero_below");
@@ -200,7 +150,7 @@ Termination parse_termination(const YAML::Node& node, const ConfigLocation& wher
 }
 
 std::vector<std::string> read_experiment_plugins(const std::filesystem::path& file) {
-    const YAML::Node root = load_yaml_file(file);
+    const YAML::Node root = yaml::load_file(file);
     std::vector<std::string> plugins;
     if (root.IsMap() && root["plugins"]) {
         const ConfigLocation where{file.string(), "plugins"};
@@ -215,7 +165,7 @@ std::vector<std::string> read_experiment_plugins(const std::filesystem::path& fi
 }
 
 Experiment load_experiment(const std::filesystem::path& file, const Registry& registry) {
-    return parse_experiment(load_yaml_file(file), file, registry);
+    return parse_experiment(yaml::load_file(file), file, registry);
 }
 
 Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path& file,
@@ -323,6 +273,14 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
         e.algorithms.push_back(std::move(setup));
     }
     ensure_unique_labels(labels, "algorithms", top);
+    // The run matrix is expanded in memory (and each run is a line of runs.jsonl).
+    const double matrix = double(e.runs) * double(e.problems.size()) * double(e.algorithms.size());
+    if (matrix > double(max_experiment_runs))
+        throw ConfigError(top.child("runs"),
+                          fmt::format("runs: {} x {} problems x {} algorithms is {:.4g} runs; an "
+                                      "experiment holds at most {} (split it into several)",
+                                      e.runs, e.problems.size(), e.algorithms.size(), matrix,
+                                      max_experiment_runs));
     e.statistics = parse_statistics(root["statistics"], top.child("statistics"), e.algorithms);
     return e;
 }

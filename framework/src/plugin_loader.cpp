@@ -7,9 +7,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <dlfcn.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 
 namespace starling {
@@ -24,15 +28,60 @@ std::mutex& loader_mutex() {
     return m;
 }
 
+std::string octal_mode(mode_t mode) {
+    return fmt::format("{:04o}", unsigned(mode & 07777));
+}
+
+// Loading a plugin runs its code with the user's rights, so, as ssh does with a private key,
+// a file or folder that someone else could have written is refused: writable by group or
+// others (a folder with the sticky bit, like /tmp, only when the file is the user's own), or
+// owned by another user than this one or root.
+void check_who_can_write(const std::string& path) {
+    struct stat file {};
+    if (::stat(path.c_str(), &file) != 0)
+        throw Error(fmt::format("plugin {}: cannot be read: {}", path, std::strerror(errno)));
+    const uid_t me = ::geteuid();
+    if (file.st_uid != me && file.st_uid != 0)
+        throw Error(
+            fmt::format("plugin {}: refused: it belongs to another user (uid {}), who "
+                        "chooses the code it runs; loading a plugin runs its code as you",
+                        path, file.st_uid));
+    if (file.st_mode & (S_IWGRP | S_IWOTH))
+        throw Error(fmt::format(
+            "plugin {}: refused: the file is writable by {} (mode {}), so "
+            "anyone in it chooses the code starling runs as you; make it "
+            "yours alone: chmod go-w {}",
+            path, file.st_mode & S_IWOTH ? "others" : "its group", octal_mode(file.st_mode), path));
+    const std::string folder = std::filesystem::path(path).parent_path().string();
+    struct stat dir {};
+    if (::stat(folder.c_str(), &dir) != 0)
+        throw Error(
+            fmt::format("plugin {}: its folder cannot be read: {}", path, std::strerror(errno)));
+    const bool sticky = dir.st_mode & S_ISVTX;
+    if ((dir.st_mode & (S_IWGRP | S_IWOTH)) && !(sticky && file.st_uid == me))
+        throw Error(
+            fmt::format("plugin {}: refused: its folder {} is writable by {} (mode {}), "
+                        "so anyone in it can replace the plugin; chmod go-w {} or move "
+                        "the plugin to a folder of your own",
+                        path, folder, dir.st_mode & S_IWOTH ? "others" : "its group",
+                        octal_mode(dir.st_mode), folder));
+    if (dir.st_uid != me && dir.st_uid != 0)
+        throw Error(
+            fmt::format("plugin {}: refused: its folder {} belongs to another user (uid "
+                        "{})",
+                        path, folder, dir.st_uid));
+}
+
 }  // namespace
 
-void load_plugin(const std::filesystem::path& file, Registry& registry) {
+std::optional<LoadedPlugin> load_plugin(const std::filesystem::path& file, Registry& registry) {
     std::error_code ec;
     const auto canonical = std::filesystem::weakly_canonical(file, ec);
     const std::string path = (ec ? file : canonical).string();
     std::lock_guard lock(loader_mutex());
-    if (registry.has_plugin(path)) return;
+    if (registry.has_plugin(path)) return std::nullopt;
     if (!std::filesystem::exists(path)) throw Error(fmt::format("plugin {}: file not found", path));
+    check_who_can_write(path);
 
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
@@ -82,6 +131,7 @@ void load_plugin(const std::filesystem::path& file, Registry& registry) {
     trial.add_plugin(path);
     // Loaded libraries stay loaded (no dlclose): the registry holds functions that live in them.
     registry = std::move(trial);
+    return LoadedPlugin{path, d->name ? d->name : "", d->framework_version};
 }
 
 std::vector<std::filesystem::path> plugin_files_in(const std::filesystem::path& directory) {

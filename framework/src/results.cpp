@@ -1,6 +1,7 @@
 #include "starling/results.hpp"
 
 #include "starling/error.hpp"
+#include "starling/metric.hpp"
 #include "starling/version.hpp"
 
 #include <fmt/format.h>
@@ -20,7 +21,9 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <thread>
+#include <tuple>
 
 namespace starling::results {
 
@@ -75,21 +78,29 @@ const json& member(const json& object, const char* key, const std::filesystem::p
 
 }  // namespace
 
-json run_record(const Experiment& experiment, const RunSpec& spec, const RunResult& result,
-                std::size_t trace_every) {
-    const AlgorithmSetup& algorithm = experiment.algorithms.at(spec.algorithm);
-    json terms = json::object();
-    for (const CostTerm& t : result.evaluation.terms)
-        terms[t.name] = number_or_null(t.value);
+json terms_json(const std::vector<CostTerm>& terms) {
+    json out = json::object();
+    for (const CostTerm& t : terms)
+        out[t.name] = number_or_null(t.value);
+    return out;
+}
+
+json trace_json(const std::vector<TracePoint>& trace, std::size_t every) {
     json iteration = json::array(), evaluations = json::array(), best = json::array();
-    const std::size_t every = std::max<std::size_t>(1, trace_every);
-    for (std::size_t i = 0; i < result.trace.size(); ++i) {
-        const TracePoint& p = result.trace[i];
-        if (p.iteration % every != 0 && i + 1 != result.trace.size()) continue;
+    every = std::max<std::size_t>(1, every);
+    for (std::size_t i = 0; i < trace.size(); ++i) {
+        const TracePoint& p = trace[i];
+        if (p.iteration % every != 0 && i + 1 != trace.size()) continue;
         iteration.push_back(p.iteration);
         evaluations.push_back(p.evaluations);
         best.push_back(number_or_null(p.best_fitness));
     }
+    return {{"iteration", iteration}, {"evaluations", evaluations}, {"best", best}};
+}
+
+json run_record(const Experiment& experiment, const RunSpec& spec, const RunResult& result,
+                std::size_t trace_every) {
+    const AlgorithmSetup& algorithm = experiment.algorithms.at(spec.algorithm);
     json record;
     record["index"] = spec.index;
     record["problem"] = experiment.problems.at(spec.problem).label;
@@ -101,11 +112,11 @@ json run_record(const Experiment& experiment, const RunSpec& spec, const RunResu
     record["best_fitness"] = number_or_null(result.best_fitness);
     record["feasible"] = result.evaluation.feasible;
     record["violation"] = number_or_null(result.evaluation.violation);
-    record["terms"] = terms;
+    record["terms"] = terms_json(result.evaluation.terms);
     record["solution"] = result.solution;
     record["genotype"] = numbers(result.best_genotype);
     record["decision"] = numbers(result.best_decision);
-    record["trace"] = {{"iteration", iteration}, {"evaluations", evaluations}, {"best", best}};
+    record["trace"] = trace_json(result.trace, trace_every);
     record["evaluations"] = result.evaluations;
     record["iterations"] = result.iterations;
     record["stop_reason"] = to_string(result.stop_reason);
@@ -224,7 +235,13 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
         if (!out) throw Error(system_error("cannot write", temporary));
         out << text;
         out.flush();
-        if (!out) throw Error(system_error("cannot write", temporary));
+        if (!out) {
+            const std::string message = system_error("cannot write", temporary);
+            out.close();
+            std::error_code ignored;
+            std::filesystem::remove(temporary, ignored);  // a full disk: give its space back
+            throw Error(message);
+        }
     }
     std::error_code ec;
     std::filesystem::rename(temporary, path, ec);
@@ -253,17 +270,48 @@ void JsonlAppender::append(const std::string& line) {
     // One write() for the whole line; a regular file takes it whole unless the disk is full or
     // a signal interrupts, and then the rest follows (a kill in between leaves a torn line,
     // which the reader drops).
+    // When the write or the flush fails (a full disk), the file is cut back to where it was, so
+    // it holds whole lines only and the runs before stay readable.
+    const off_t before = ::lseek(fd_, 0, SEEK_END);
+    const auto fail = [&](const char* what) {
+        const int error = errno;
+        if (before >= 0 && ::ftruncate(fd_, before) == 0) (void)::fdatasync(fd_);
+        errno = error;
+        throw Error(system_error(what, path_) +
+                    "; the runs finished before are kept: make room, then run again with "
+                    "--resume");
+    };
     std::size_t written = 0;
     while (written < line.size()) {
         const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
         if (n < 0) {
             if (errno == EINTR) continue;
-            throw Error(system_error("cannot write", path_));
+            fail("cannot write");
         }
         written += std::size_t(n);
     }
-    if (::fdatasync(fd_) != 0) throw Error(system_error("cannot flush", path_));
+    if (::fdatasync(fd_) != 0) fail("cannot flush");
 }
+
+namespace {
+
+// Why a line is not a run record ("" when it is one): the rules of docs/results-format.md,
+// shared with tools/report/starling_report/results.py.
+std::string record_problem(const json& record) {
+    if (record.is_discarded()) return "not valid JSON";
+    if (!record.is_object()) return "not a JSON object";
+    for (const char* key : {"problem", "algorithm"})
+        if (!record.contains(key) || !record[key].is_string())
+            return fmt::format("has no string '{}'", key);
+    if (!record.contains("run") || !record["run"].is_number_unsigned())
+        return "has no whole number 'run' >= 0";
+    if (!record.contains("best_fitness") ||
+        !(record["best_fitness"].is_number() || record["best_fitness"].is_null()))
+        return "has no 'best_fitness' (a number or null)";
+    return "";
+}
+
+}  // namespace
 
 JsonlContents read_jsonl(const std::filesystem::path& path, bool keep_lines) {
     JsonlContents contents;
@@ -273,29 +321,47 @@ JsonlContents read_jsonl(const std::filesystem::path& path, bool keep_lines) {
     std::stringstream buffer;
     buffer << in.rdbuf();
     const std::string text = buffer.str();
+    const auto blank = [](std::string_view line) {
+        return line.find_first_not_of(" \t\r") == std::string_view::npos;
+    };
 
+    // (problem, algorithm, run) -> the line it was first on.
+    std::map<std::tuple<std::string, std::string, std::uint64_t>, std::size_t> seen;
     std::size_t start = 0, line_number = 0;
     while (start < text.size()) {
         ++line_number;
         const std::size_t end = text.find('\n', start);
         if (end == std::string::npos) {  // no newline: the write was cut short
-            contents.torn_tail = true;
+            if (!blank(std::string_view(text).substr(start))) contents.torn_tail = true;
             break;
         }
-        const std::string line = text.substr(start, end - start);
-        const bool last = end + 1 >= text.size();
-        if (line.find_first_not_of(" \t\r") != std::string::npos) {
+        const std::string_view line = std::string_view(text).substr(start, end - start);
+        if (!blank(line)) {
             json record = json::parse(line, nullptr, false);
-            if (record.is_discarded() || !record.is_object()) {
-                if (last) {
+            const std::string problem = record_problem(record);
+            if (!problem.empty()) {
+                const bool last = std::string_view(text).substr(end + 1).find_first_not_of(
+                                      " \t\r\n") == std::string_view::npos;
+                if (last) {  // a complete but invalid last line: torn as well
                     contents.torn_tail = true;
                     break;
                 }
                 throw Error(
-                    fmt::format("{}: line {} is not a JSON record (the file is damaged; "
-                                "a torn line can only be the last one)",
-                                path.string(), line_number));
+                    fmt::format("{}: line {} is not a run record ({}); the file is "
+                                "damaged: only the last line may be torn",
+                                path.string(), line_number, problem));
             }
+            const auto key = std::make_tuple(record["problem"].get<std::string>(),
+                                             record["algorithm"].get<std::string>(),
+                                             record["run"].get<std::uint64_t>());
+            const auto [where, inserted] = seen.emplace(key, line_number);
+            if (!inserted)
+                throw Error(fmt::format(
+                    "{}: line {} repeats run {} of problem '{}' x algorithm '{}' (first on line "
+                    "{}); a runner never writes a run twice, so the file was edited or joined: "
+                    "keep one of the two lines",
+                    path.string(), line_number, std::get<2>(key), std::get<0>(key),
+                    std::get<1>(key), where->second));
             contents.records.push_back(std::move(record));
             if (keep_lines) contents.lines.push_back(text.substr(start, end + 1 - start));
         }
@@ -360,14 +426,12 @@ ResultSet read_results(const std::filesystem::path& directory, const ReadOptions
     if (!zero_below && statistics.contains("zero_below") && statistics["zero_below"].is_number())
         zero_below = statistics["zero_below"].get<double>();
 
-    std::string term;
-    if (set.metric.rfind("term:", 0) == 0)
-        term = set.metric.substr(5);
-    else if (set.metric != "fitness" && set.metric != "error")
-        throw Error(
-            fmt::format("unknown metric '{}'; expected fitness, error or term:<name>", set.metric));
+    const std::optional<Metric> metric = Metric::parse(set.metric);
+    if (!metric)
+        throw Error(fmt::format("unknown metric '{}'; expected {}", set.metric, metric_choices));
+    const std::string& term = metric->term;
     std::vector<double> optimum(set.problems.size(), 0.0);
-    if (set.metric == "error") {
+    if (metric->kind == Metric::Kind::error) {
         for (std::size_t p = 0; p < set.problems.size(); ++p) {
             const auto file = directory / "problems" / problem_file_name(set.problems[p]);
             const json description = read_json_file(file);

@@ -59,6 +59,27 @@ bool holds_nothing(const fs::path& dir) {
     return true;
 }
 
+// A directory a runner was killed in before it wrote manifest.json: nothing in it but its lock
+// file, the problems/ folder with its files, an empty runs.jsonl and temporary files. No run
+// finished there, so --resume may start it afresh.
+bool killed_before_manifest(const fs::path& dir) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name == "problems" && entry.is_directory()) {
+            for (const auto& file : fs::directory_iterator(entry.path(), ec)) {
+                const auto ext = file.path().extension();
+                if (!file.is_regular_file() || (ext != ".json" && ext != ".tmp")) return false;
+            }
+        } else if (name == "runs.jsonl") {
+            if (!entry.is_regular_file() || fs::file_size(entry.path(), ec) != 0) return false;
+        } else if (name != lock_file_name && entry.path().extension() != ".tmp") {
+            return false;
+        }
+    }
+    return !ec;
+}
+
 std::string shard_text(const std::optional<Shard>& shard) {
     return shard ? "shard " + shard->describe() : "the whole experiment";
 }
@@ -171,7 +192,8 @@ ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir,
                         "experiment there, or choose another --out",
                         dir.string()));
     const auto manifest_path = dir / "manifest.json";
-    if (!empty && !fs::exists(manifest_path))
+    const bool fresh = empty || (!fs::exists(manifest_path) && killed_before_manifest(dir));
+    if (!fresh && !fs::exists(manifest_path))
         throw Error(
             fmt::format("cannot resume {}: it is not empty and has no manifest.json, so "
                         "it is not a starling results directory",
@@ -179,7 +201,7 @@ ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir,
     fs::create_directories(dir);
     lock_ = std::make_unique<DirectoryLock>(dir);
 
-    if (!empty) {
+    if (!fresh) {
         const json before_manifest = results::read_json_file(manifest_path);
         if (!before_manifest.contains("experiment") ||
             before_manifest.value("format", 0) != results::format_version)
@@ -275,7 +297,8 @@ ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir,
     for (std::size_t p = 0; p < experiment.problems.size(); ++p)
         results::write_file_atomically(
             dir / "problems" / results::problem_file_name(experiment.problems[p].label),
-            results::problem_description(experiment.problems[p], matrix.prototype(p)).dump(2) +
+            results::problem_description(experiment.problems[p], matrix.prototype(p))
+                    .dump(2, ' ', false, json::error_handler_t::replace) +
                 "\n");
     if (started_.empty()) started_ = utc_now();
 }
@@ -290,8 +313,9 @@ json ResultsDirectory::manifest(std::size_t threads,
 }
 
 void ResultsDirectory::start(std::size_t threads) {
-    results::write_file_atomically(dir_ / "manifest.json",
-                                   manifest(threads, std::nullopt).dump(2) + "\n");
+    results::write_file_atomically(
+        dir_ / "manifest.json",
+        manifest(threads, std::nullopt).dump(2, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
 void ResultsDirectory::append(const std::string& line) {
@@ -310,8 +334,9 @@ void ResultsDirectory::finish(std::size_t threads) {
         current += line;
     if (ordered != current) write_file_durably(jsonl, ordered);
     results::write_file_atomically(dir_ / "runs.csv", results::csv_from_records(all.records));
-    results::write_file_atomically(dir_ / "manifest.json",
-                                   manifest(threads, utc_now()).dump(2) + "\n");
+    results::write_file_atomically(
+        dir_ / "manifest.json",
+        manifest(threads, utc_now()).dump(2, ' ', false, json::error_handler_t::replace) + "\n");
     std::error_code ignored;
     fs::remove(dir_ / ranks_file_name, ignored);
     fs::remove(dir_ / (std::string(ranks_file_name) + ".tmp"), ignored);  // from a kill

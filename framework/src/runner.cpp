@@ -55,9 +55,9 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
         pending = directory->pending();
         outcome.runs_done_before = directory->done_before();
         outcome.dropped_torn_line = directory->dropped_torn_line();
-        outcome.interrupted = directory->interrupted();
-        if (options.log && !outcome.interrupted.empty())
-            *options.log << "starling run: " << outcome.interrupted << "\n";
+        outcome.left_in_progress = directory->interrupted();
+        if (options.log && !outcome.left_in_progress.empty())
+            *options.log << "starling run: " << outcome.left_in_progress << "\n";
     } else {
         for (const RunSpec& s : matrix.specs())
             if (!options.shard || options.shard->contains(s.index)) pending.push_back(s);
@@ -74,6 +74,7 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
     std::vector<RunRecord> records;
     RunPool pool;
     pool.with_lines = directory != nullptr;
+    pool.interrupt = options.interrupt;
     pool.next = [&]() -> std::optional<RunSpec> {
         std::lock_guard lock(next_mutex);
         if (next >= pending.size()) return std::nullopt;
@@ -93,6 +94,14 @@ RunnerOutcome run_experiment_matrix(const Experiment& experiment, const Registry
     const bool failed = run_pool(matrix, threads, pool);
     progress.finish();
     if (failed) throw Error(first_error);
+    if (options.interrupt && options.interrupt->load() != 0) {
+        // The finished runs are in runs.jsonl; manifest.json keeps no finish time, so the
+        // directory reads as partial until --resume completes it.
+        outcome.interrupted = options.interrupt->load();
+        outcome.wall_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
+        return outcome;
+    }
 
     if (directory) directory->finish(threads);
     std::sort(records.begin(), records.end(),

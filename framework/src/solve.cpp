@@ -11,8 +11,8 @@ namespace starling {
 RunResult solve(const AnyProblem& problem, const AnyEncoding& encoding,
                 const AnyOptimizer& optimizer, const Termination& termination, std::uint64_t seed,
                 std::vector<Observer*> observers, RunOptions options,
-                const std::string& algorithm_label) {
-    TraceRecorder trace;
+                const std::string& algorithm_label, std::size_t trace_every) {
+    TraceRecorder trace(trace_every);
     observers.insert(observers.begin(), &trace);
     const auto start = std::chrono::steady_clock::now();
     Run run(problem, encoding, termination, seed, observers, options);

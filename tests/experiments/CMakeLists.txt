@@ -2,7 +2,8 @@
 # results directory, the statistics and the tables.
 starling_add_test(NAME experiments_tests
   SOURCES seed_test.cpp experiment_file_test.cpp statistics_test.cpp runner_test.cpp
-          resume_test.cpp tables_test.cpp shard_merge_test.cpp
+          resume_test.cpp tables_test.cpp shard_merge_test.cpp limits_test.cpp
+          damaged_results_test.cpp faults_test.cpp
   LIBRARIES starling::framework starling::algorithms yaml-cpp)
 # resume_test.cpp runs the real executable (STARLING_EXECUTABLE) and kills it.
 add_dependencies(experiments_tests starling)

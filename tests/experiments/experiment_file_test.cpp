@@ -134,6 +134,13 @@ TEST_CASE("bad experiment files name the file, the key and what was expected",
                Catch::Contains("'problems'") && Catch::Contains("non-empty list"));
     CHECK_THAT(error_of("problems: [quadratic]\n"),
                Catch::Contains("'algorithms'") && Catch::Contains("non-empty list"));
+    // A key that is itself a mapping (a stray brace; found by fuzzing, which saw yaml-cpp's bare
+    // "bad conversion" escape): refused naming the entry and where the key is.
+    CHECK_THAT(error_of("problems: [quadratic]\nalgorithms: [pso, {name: de, {evaluations: 9}}]\n"),
+               Catch::Contains("key 'algorithms[1]'") && Catch::Contains("line 2, column 30") &&
+                   Catch::Contains("is a mapping"));
+    CHECK_THAT(error_of(base + "statistics: {[alpha]: 0.1}\n"),
+               Catch::Contains("key 'statistics'") && Catch::Contains("is a list"));
 }
 
 TEST_CASE("an unreadable experiment file is named in its error", "[experiments][yaml]") {

@@ -48,6 +48,16 @@ algorithms:
 )";
 constexpr std::size_t total_runs = 32;
 
+// The same matrix with ten times the iterations (a run takes milliseconds rather than a fraction
+// of one), for the tests that kill a job part-way: on a fast machine the short runs of the other
+// could all finish between the moment a test sees a run going and the moment its kill lands.
+std::string slow_experiment() {
+    std::string text = experiment;
+    const std::string from = "{iterations: 250}";
+    text.replace(text.find(from), from.size(), "{iterations: 2500}");
+    return text;
+}
+
 // mpirun's options for a test on one machine: as many ranks as asked whatever the cores, as
 // root in CI, shared memory without the single-copy mechanism containers forbid. Leak checks
 // are off in the ranks: Open MPI keeps memory to the end on purpose.
@@ -80,8 +90,9 @@ testing::CommandOutput run_mpi(int ranks, const std::vector<std::string>& args) 
     return run_command(command_line(words));
 }
 
-// Starts mpirun, output discarded; returns its pid.
-pid_t spawn_mpi(int ranks, const std::vector<std::string>& args) {
+// Starts mpirun, its output (both streams) to `output` (default: discarded); returns its pid.
+pid_t spawn_mpi(int ranks, const std::vector<std::string>& args,
+                const std::string& output = "/dev/null") {
     auto words = mpirun(ranks);
     words.insert(words.end(), args.begin(), args.end());
     std::vector<char*> argv;
@@ -90,8 +101,9 @@ pid_t spawn_mpi(int ranks, const std::vector<std::string>& args) {
     argv.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
     pid_t pid = 0;
     const int rc = posix_spawn(&pid, words[0].c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
@@ -124,8 +136,8 @@ struct Reference {
     testing::TemporaryDirectory tmp;
     std::filesystem::path file = tmp / "mpi-test.yaml";
     std::filesystem::path one = tmp / "one-thread";
-    Reference() {
-        testing::write_text(file, experiment);
+    explicit Reference(const std::string& text = experiment) {
+        testing::write_text(file, text);
         const auto out =
             run_starling({"run", file.string(), "--out", one.string(), "--threads", "1", "-q"});
         INFO(out.text);
@@ -166,7 +178,7 @@ TEST_CASE("mpirun -n K writes the bytes of one thread, for K = 1, 2, 3", "[mpi]"
 }
 
 TEST_CASE("an MPI job killed at a third resumes under MPI to the same bytes", "[mpi][resume]") {
-    Reference ref;
+    Reference ref(slow_experiment());
     const auto dir = ref.tmp / "killed";
     const pid_t job =
         spawn_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "-q"});
@@ -199,8 +211,48 @@ TEST_CASE("an MPI job killed at a third resumes under MPI to the same bytes", "[
         CHECK(after.find(line) != std::string::npos);
 }
 
+TEST_CASE("SIGINT or SIGTERM to rank 0 stops it between two lines, and --resume completes",
+          "[mpi][resume]") {
+    Reference ref(slow_experiment());
+    // SIGTERM is what mpirun sends every rank on a Ctrl-C (after a delay of its own, too long
+    // to test here) and what a batch scheduler sends at the time limit; SIGINT is a Ctrl-C that
+    // reaches the ranks' process group.
+    for (const int signal_number : {SIGINT, SIGTERM}) {
+        const std::string name = signal_number == SIGINT ? "SIGINT" : "SIGTERM";
+        const auto dir = ref.tmp / name;
+        const auto log = ref.tmp / (name + ".log");
+        const pid_t job =
+            spawn_mpi(2, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "-q"},
+                      log.string());
+        wait_for_lines(dir / "runs.jsonl", total_runs / 4);
+        const auto ranks = results::read_json_file(dir / ranks_file_name);
+        REQUIRE(kill(pid_t(ranks["ranks"][0]["pid"].get<long>()), signal_number) == 0);
+        int status = 0;
+        REQUIRE(waitpid(job, &status, 0) == job);
+        CHECK(!(WIFEXITED(status) && WEXITSTATUS(status) == 0));
+        const std::string said = read_text(log);
+        INFO(name << "\n" << said);
+        CHECK_THAT(said, Catch::Contains("rank 0 stopped by " + name) &&
+                             Catch::Contains("they are kept in " + dir.string()) &&
+                             Catch::Contains("--resume"));
+        // The stop came between two lines: the file ends in a whole record.
+        const auto before = results::read_jsonl(dir / "runs.jsonl", true);
+        CHECK_FALSE(before.torn_tail);
+        REQUIRE(before.records.size() >= total_runs / 4);
+        REQUIRE(before.records.size() < total_runs);
+
+        const auto resumed = run_mpi(
+            2, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "--resume"});
+        INFO(resumed.text);
+        REQUIRE(resumed.status == 0);
+        CHECK_THAT(resumed.text,
+                   Catch::Contains(fmt::format("{} found done", before.records.size())));
+        check_same_results(ref.one, dir);
+    }
+}
+
 TEST_CASE("a rank that dies is named with its run, and --resume redoes that run", "[mpi][resume]") {
-    Reference ref;
+    Reference ref(slow_experiment());
     const auto dir = ref.tmp / "rank-died";
     const pid_t job =
         spawn_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "-q"});
@@ -229,6 +281,8 @@ TEST_CASE("a rank that dies is named with its run, and --resume redoes that run"
     REQUIRE(waitpid(job, &status, 0) == job);
     CHECK(!(WIFEXITED(status) && WEXITSTATUS(status) == 0));  // the job did not end well
     const auto before = results::read_jsonl(dir / "runs.jsonl");
+    INFO("runs finished when rank 2 was killed: " << before.records.size());
+    REQUIRE(before.records.size() < total_runs);  // else the kill came after the job's end
 
     const auto resumed =
         run_mpi(2, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "--resume"});

@@ -2,57 +2,25 @@
 // experiment, then `starling run --resume` on its directory, must end with the results of an
 // uninterrupted run.
 
-#include "experiment_fixtures.hpp"
+#include "child_process.hpp"
 
 #include "starling/results.hpp"
 
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <thread>
 
-extern char** environ;
-
 using namespace starling;
 using starling::testing::csv_without_wall_time;
+using starling::testing::lines_in;
 using starling::testing::read_text;
+using starling::testing::spawn_starling;
+using starling::testing::wait_for;
 
 namespace {
-
-// Starts `starling ARGS...` with its output discarded; returns its pid.
-pid_t spawn_starling(const std::vector<std::string>& args) {
-    std::vector<std::string> argv_text{STARLING_EXECUTABLE};
-    argv_text.insert(argv_text.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : argv_text)
-        argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, STARLING_EXECUTABLE, &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    REQUIRE(rc == 0);
-    return pid;
-}
-
-int wait_for(pid_t pid) {
-    int status = 0;
-    REQUIRE(waitpid(pid, &status, 0) == pid);
-    return status;
-}
-
-std::size_t lines_in(const std::filesystem::path& file) {
-    const std::string text = read_text(file);
-    return std::size_t(std::count(text.begin(), text.end(), '\n'));
-}
 
 // 2 problems x 2 algorithms x 10 runs of a few thousand evaluations each: long enough to be
 // killed in the middle, short enough for the sanitizer build.

@@ -188,6 +188,24 @@ TEST_CASE("an existing directory is never overwritten without --resume", "[exper
     CHECK_THROWS_WITH(run_into(e, tmp / "empty", 2), Catch::Contains("already holds results"));
 }
 
+TEST_CASE("resume: a directory killed before its manifest was written starts afresh",
+          "[experiments][runner]") {
+    const Registry registry = testing::test_registry();
+    const Experiment e = testing::parse_text(two_problems, registry);
+    TemporaryDirectory tmp;
+    const auto dir = tmp / "out";
+    std::filesystem::create_directories(dir / "problems");
+    testing::write_text(dir / "runs.jsonl", "");
+    testing::write_text(dir / "problems" / "q3.json", "{}");
+    testing::write_text(dir / "manifest.json.tmp", "{\"half");
+    CHECK(run_into(e, dir, 1, true).runs_done_now == 18);
+    // Anything more, and it is not starling's to take over.
+    const auto other = tmp / "other";
+    std::filesystem::create_directories(other / "problems");
+    testing::write_text(other / "problems" / "notes.txt", "mine");
+    CHECK_THROWS_WITH(run_into(e, other, 1, true), Catch::Contains("no manifest.json"));
+}
+
 TEST_CASE("resume: refuses another experiment and redoes nothing when complete",
           "[experiments][runner]") {
     const Registry registry = testing::test_registry();

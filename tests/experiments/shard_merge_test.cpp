@@ -237,7 +237,7 @@ TEST_CASE("merge refuses what cannot be joined, names it, and writes nothing",
         text.insert(text.find('\n') + 1, "{not json\n");
         testing::write_text(damaged / "runs.jsonl", text);
         CHECK_THAT(refused({s.shards[0], s.shards[1], damaged}),
-                   Catch::Contains("line 2 is not a JSON record"));
+                   Catch::Contains("line 2 is not a run record (not valid JSON)"));
     }
     SECTION("a run in two shards") {
         const auto overlapping = s.copy_of_shard(2, "overlap-2");

@@ -21,6 +21,8 @@ struct RasterSpec {
     std::string epsg_crs;  // empty: no CRS
     std::array<double, 6> geotransform{};
     std::optional<double> nodata;
+    std::vector<std::string> band_names;  // descriptions of bands 1, 2, ... (fewer: unnamed)
+    double band_step = 0.0;               // band b holds height(c, r) + band_step * (b - 1)
 };
 
 // Writes a Float32 GeoTIFF whose pixel (c, r) holds height(c, r).
@@ -47,8 +49,13 @@ std::filesystem::path write_geotiff(const std::filesystem::path& file, const Ras
     for (int b = 1; b <= spec.bands; ++b) {
         GDALRasterBand* band = d->GetRasterBand(b);
         if (spec.nodata) band->SetNoDataValue(*spec.nodata);
-        REQUIRE(band->RasterIO(GF_Write, 0, 0, spec.columns, spec.rows, values.data(), spec.columns,
-                               spec.rows, GDT_Float32, 0, 0, nullptr) == CE_None);
+        if (std::size_t(b) <= spec.band_names.size())
+            band->SetDescription(spec.band_names[std::size_t(b - 1)].c_str());
+        std::vector<float> shifted = values;
+        for (float& v : shifted)
+            v += float(spec.band_step * (b - 1));
+        REQUIRE(band->RasterIO(GF_Write, 0, 0, spec.columns, spec.rows, shifted.data(),
+                               spec.columns, spec.rows, GDT_Float32, 0, 0, nullptr) == CE_None);
     }
     GDALClose(d);
     return file;

@@ -103,6 +103,14 @@ TEST_CASE("bad scenarios give clear errors naming the file and the key",
             flat_scenario("[100, 100, 150]", "[900, 900, 150]", "[{x: 500, y: 500, raduis: 100}]"));
         CHECK_THAT(error_of(file), Catch::Contains("threats[0].raduis"));
     }
+    SECTION("a key that is a mapping") {
+        const auto file = folder.write(
+            "brace.yaml",
+            flat_scenario("[100, 100, 150]", "[900, 900, 150]", "[{x: 500, {y: 500}: 1}]"));
+        CHECK_THAT(error_of(file), Catch::Contains("brace.yaml") &&
+                                       Catch::Contains("'threats[0]'") &&
+                                       Catch::Contains("is a mapping"));
+    }
     SECTION("a value of the wrong type") {
         const auto file = folder.write("type.yaml", flat_scenario("[100, 100]"));
         CHECK_THAT(error_of(file), Catch::Contains("'start'") && Catch::Contains("3 numbers"));

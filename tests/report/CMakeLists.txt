@@ -8,6 +8,7 @@ set(report_tests
   test_benchmark_report   # a tiny benchmark-function experiment
   test_messages           # empty, partial, not an experiment, bad files, stats source
   test_starling_command   # `starling report` itself
+  test_damaged_results    # the damaged runs.jsonl corpus shared with the C++ reader
   test_interactive_view   # the interactive 3D pages, in headless Chromium
 )
 foreach(module IN LISTS report_tests)

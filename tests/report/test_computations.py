@@ -159,23 +159,25 @@ class Loading(unittest.TestCase):
         self.assertEqual(results.missing[0].describe(), "problem sphere-5, algorithm pso: runs 1-2")
         self.assertTrue(any("incomplete" in w for w in results.warnings))
 
-    def test_duplicate_run_keeps_the_first(self):
+    def test_duplicate_run_is_damage(self):
         fixtures.write_experiment(self.dir, "benchmark", runs=2)
         path = os.path.join(self.dir, "runs.jsonl")
         with open(path) as f:
             first = f.readline()
         with open(path, "a") as f:
             f.write(first.replace('"best_fitness": ', '"best_fitness": 1e9 + 0 * '))
-        with self.assertRaises(ReportError):  # that line is no longer JSON: it names the line
-            load_results(self.dir)
+        # That line is no longer JSON; as the last line it is torn (docs/results-format.md).
+        results = load_results(self.dir)
+        self.assertEqual(len(results.runs), 8)
+        self.assertTrue(any("the last line is incomplete" in w for w in results.warnings))
         with open(path) as f:
             lines = f.readlines()
         lines[-1] = first
         with open(path, "w") as f:
             f.writelines(lines)
-        results = load_results(self.dir)
-        self.assertEqual(len(results.runs), 8)
-        self.assertTrue(any("already appeared on line 1" in w for w in results.warnings))
+        with self.assertRaises(ReportError) as raised:  # the same run twice: which is right?
+            load_results(self.dir)
+        self.assertIn("first on line 1", str(raised.exception))
 
     def test_ranges(self):
         self.assertEqual(format_ranges([0, 1, 2, 5, 7, 8]), "runs 0-2, 5, 7-8")

@@ -104,7 +104,8 @@ class Messages(unittest.TestCase):
         lines[2] = lines[2][:40] + "\n"
         with open(path, "w") as f:
             f.writelines(lines)
-        self.assert_fails_with(run_report(self.dir), f"{path} line 3: not valid JSON")
+        self.assert_fails_with(run_report(self.dir),
+                               f"{path} line 3: not a run record (not valid JSON", "damaged")
 
     def test_wrong_type_names_the_key(self):
         fixtures.write_experiment(self.dir, "benchmark", runs=2)
@@ -116,7 +117,7 @@ class Messages(unittest.TestCase):
         lines[1] = json.dumps(record) + "\n"
         with open(path, "w") as f:
             f.writelines(lines)
-        self.assert_fails_with(run_report(self.dir), "line 2: best_fitness", '"low"')
+        self.assert_fails_with(run_report(self.dir), "line 2: not a run record", "'best_fitness'")
 
     def test_bad_or_missing_problem_file_is_named_and_the_rest_reported(self):
         fixtures.write_experiment(self.dir, "uav", runs=2)

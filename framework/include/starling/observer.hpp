@@ -3,6 +3,7 @@
 // iteration, never per evaluation, so an observer costs nothing measurable. Any on_iteration may
 // ask the run to stop.
 
+#include "starling/memory_limits.hpp"
 #include "starling/termination.hpp"
 
 #include <cstdint>
@@ -48,18 +49,45 @@ class Observer {
     virtual void on_end(const RunResult&) {}
 };
 
-// Records best-so-far at every iteration with the evaluation count at that point.
+// Records best-so-far with the evaluation count at iteration 0, every `every`-th iteration and
+// the last. It never holds more than `capacity` points: when full, it keeps every other one and
+// doubles its stride, so a run of any length has a bounded trace.
 class TraceRecorder final : public Observer {
   public:
+    explicit TraceRecorder(std::size_t every = 1, std::size_t capacity = max_trace_points)
+        : every_(every == 0 ? 1 : every), capacity_(capacity < 2 ? 2 : capacity) {}
     Verdict on_iteration(const Progress& p) override {
-        trace_.push_back({p.iteration, p.evaluations, p.best_fitness, p.best_violation});
+        const TracePoint point{p.iteration, p.evaluations, p.best_fitness, p.best_violation};
+        if (p.iteration % every_ == 0 && trace_.size() >= capacity_) thin();
+        if (p.iteration % every_ == 0) {
+            trace_.push_back(point);
+            has_last_ = false;
+        } else {
+            last_ = point;
+            has_last_ = true;
+        }
         return Verdict::proceed;
     }
-    const std::vector<TracePoint>& trace() const { return trace_; }
-    std::vector<TracePoint> take() { return std::move(trace_); }
+    std::uint64_t stride() const { return every_; }
+    std::vector<TracePoint> take() {
+        if (has_last_) trace_.push_back(last_);
+        has_last_ = false;
+        return std::move(trace_);
+    }
 
   private:
+    void thin() {
+        every_ *= 2;
+        std::size_t kept = 0;
+        for (const TracePoint& q : trace_)
+            if (q.iteration % every_ == 0) trace_[kept++] = q;
+        trace_.resize(kept);
+    }
+    std::uint64_t every_;
+    std::size_t capacity_;
     std::vector<TracePoint> trace_;
+    TracePoint last_;
+    bool has_last_ = false;
 };
 
 }  // namespace starling

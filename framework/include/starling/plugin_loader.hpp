@@ -6,14 +6,23 @@
 #include "starling/registry.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace starling {
 
-// Loads one plugin library and registers its components (origin = the file's path).
-// Loading the same file twice is a no-op.
-void load_plugin(const std::filesystem::path& file, Registry& registry);
+struct LoadedPlugin {
+    std::string path;               // canonical
+    std::string name;               // the plugin's own name (STARLING_PLUGIN)
+    std::string framework_version;  // the starling it was built against (= this one)
+};
+
+// Loads one plugin library and registers its components (origin = the file's path); returns
+// what was loaded, or nullopt when that file was loaded already (a no-op). Loading runs the
+// library's code as the user: a file (or its folder) writable by group or others, or owned by
+// another user than this one or root, is refused before it is opened (docs/writing-a-plugin.md).
+std::optional<LoadedPlugin> load_plugin(const std::filesystem::path& file, Registry& registry);
 
 // The plugin files of a directory: every lib*.so in it, sorted by name.
 std::vector<std::filesystem::path> plugin_files_in(const std::filesystem::path& directory);

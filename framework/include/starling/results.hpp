@@ -48,6 +48,12 @@ nlohmann::json comparable_experiment(nlohmann::json experiment);
 // JSON has no infinity or NaN: a finite number as it is, anything else as null.
 nlohmann::json number_or_null(double x);
 
+// The one JSON form of a solution's cost terms ({"name": value, ...}) and of a convergence
+// trace ({"iteration": [...], "evaluations": [...], "best": [...]}), for runs.jsonl and for
+// `plan`'s plan.json alike. The trace keeps iteration 0, every `every`-th iteration and the last.
+nlohmann::json terms_json(const std::vector<CostTerm>& terms);
+nlohmann::json trace_json(const std::vector<TracePoint>& trace, std::size_t every = 1);
+
 // RFC 4180: a field quoted when it holds a comma, a quote or a line break.
 std::string csv_field(const std::string& text);
 
@@ -83,9 +89,11 @@ struct JsonlContents {
     // and lines share their positions).
     std::vector<std::string> lines;
 };
-// Reads runs.jsonl. A last line without its newline, or a last line that is not valid JSON, is
-// a torn line: it is dropped and reported in torn_tail. An invalid line before the last is
-// corruption and throws starling::Error naming the line. A missing file reads as empty.
+// Reads runs.jsonl by the rules of docs/results-format.md ("Reading runs.jsonl"), shared with
+// tools/report/starling_report/results.py. A last line without its newline, or a last line that
+// is not a run record, is a torn line: it is dropped and reported in torn_tail. A line before the
+// last that is not a run record, or a run repeated, is damage and throws starling::Error naming
+// the line. A missing file reads as empty.
 JsonlContents read_jsonl(const std::filesystem::path& path, bool keep_lines = false);
 
 nlohmann::json read_json_file(const std::filesystem::path& path);

@@ -7,6 +7,7 @@
 #include "starling/experiment.hpp"
 #include "starling/solve.hpp"
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
@@ -27,8 +28,9 @@ class RunMatrix {
 
     // A thread's own copies of the problems, made on first use.
     using ProblemCopies = std::vector<std::optional<AnyProblem>>;
-    // Runs one run on the calling thread, on its copies of the problems.
-    RunResult run(const RunSpec& spec, ProblemCopies& copies) const;
+    // Runs one run on the calling thread, on its copies of the problems; observer (when given)
+    // watches it as well as the trace recorder.
+    RunResult run(const RunSpec& spec, ProblemCopies& copies, Observer* observer = nullptr) const;
     // The run's runs.jsonl line, its newline included.
     std::string record_line(const RunSpec& spec, const RunResult& result) const;
     // "run 12 (christmas-2 x spso, run 2, seed 123)"
@@ -52,10 +54,14 @@ struct RunPool {
     // starts another run (those in progress finish and are delivered).
     std::function<void(const RunSpec&, const std::string& what)> failed;
     bool with_lines = true;  // make each run's runs.jsonl line (outside the serialised calls)
+    // When set (to a signal number, say) from elsewhere: no new run starts, and runs in progress
+    // are abandoned at their next iteration, neither finished nor failed (--resume redoes them).
+    const std::atomic<int>* interrupt = nullptr;
 };
 
 // Runs what pool.next hands out on `threads` threads (the calling one when threads is 1) until
-// it hands out nothing or a run fails. Returns whether a run failed.
+// it hands out nothing, a run fails or pool.interrupt is set. Returns whether a run failed. A
+// run that runs out of memory (std::bad_alloc) fails with a message saying so.
 bool run_pool(const RunMatrix& matrix, std::size_t threads, const RunPool& pool);
 
 }  // namespace starling

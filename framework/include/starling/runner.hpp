@@ -13,6 +13,7 @@
 #include "starling/shard.hpp"
 #include "starling/solve.hpp"
 
+#include <atomic>
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -44,6 +45,10 @@ struct RunnerOptions {
     // Keep every run's full result in memory and return it. Off for long experiments: the
     // records are on disk in runs.jsonl.
     bool keep_records = true;
+    // Set (to a signal number, say) from elsewhere to stop: no new run starts, runs in progress
+    // are abandoned at their next iteration (not written: --resume redoes them), and a line
+    // being written is finished first. Read with relaxed atomics; a signal handler may set it.
+    const std::atomic<int>* interrupt = nullptr;
 };
 
 struct RunnerOutcome {
@@ -52,8 +57,10 @@ struct RunnerOutcome {
     std::size_t runs_done_before = 0;  // found finished in the directory (--resume)
     std::size_t runs_done_now = 0;
     bool dropped_torn_line = false;  // --resume found and dropped a torn last line
-    std::string interrupted;         // what an MPI session before left in progress ("" for nothing)
+    // What an MPI session before this one left in progress ("" for nothing).
+    std::string left_in_progress;
     double wall_seconds = 0.0;
+    int interrupted = 0;  // the value of *interrupt that stopped the runner early, or 0
 };
 
 // Builds every problem, algorithm and encoding of the experiment, and checks what needs them

@@ -21,14 +21,15 @@ struct RunResult {
     std::uint64_t iterations = 0;
     StopReason stop_reason = StopReason::none;
     double wall_seconds = 0.0;
-    std::vector<TracePoint> trace;  // best-so-far at every iteration
+    std::vector<TracePoint> trace;  // best-so-far, thinned as solve() says
 };
 
 // Runs `optimizer` on `problem` seen through `encoding` until `termination`. The problem object
-// must not be used by another thread meanwhile (see problem.hpp). The trace is always recorded.
+// must not be used by another thread meanwhile (see problem.hpp). The trace is always recorded:
+// iteration 0, every trace_every-th and the last, at most max_trace_points (TraceRecorder).
 RunResult solve(const AnyProblem& problem, const AnyEncoding& encoding,
                 const AnyOptimizer& optimizer, const Termination& termination, std::uint64_t seed,
                 std::vector<Observer*> observers = {}, RunOptions options = {},
-                const std::string& algorithm_label = "");
+                const std::string& algorithm_label = "", std::size_t trace_every = 1);
 
 }  // namespace starling

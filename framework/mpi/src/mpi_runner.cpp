@@ -16,6 +16,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
@@ -64,25 +65,30 @@ std::string receive_bytes(const MPI_Status& probed) {
     return bytes;
 }
 
-// What rank 0 says when it is stopped by SIGTERM: mpirun sends it to every rank when one dies,
-// as Slurm does at a job's time limit. Made before the signal can come; the handler only writes
-// it and lets the signal do what it would have done.
-std::string stopped_message;
+// SIGTERM (mpirun sends it to every rank when one dies or the job is cancelled, as Slurm does
+// at a job's time limit; mpirun turns a Ctrl-C into it) and SIGINT on rank 0: the handler only
+// notes the signal; the coordinator stops between two messages, so the line being written is
+// finished, says what is kept and exits. The handler resets, so a second signal ends the
+// process at once (at worst a torn last line, which --resume drops).
+std::atomic<int> stop_signal{0};
 
-extern "C" void on_terminate(int signal_number) {
-    const ssize_t ignored = ::write(STDERR_FILENO, stopped_message.data(), stopped_message.size());
-    (void)ignored;
-    ::signal(signal_number, SIG_DFL);
-    ::raise(signal_number);
+extern "C" void note_stop_signal(int signal_number) {
+    stop_signal.store(signal_number);
 }
 
-void say_why_when_stopped(const std::filesystem::path& dir) {
-    stopped_message = fmt::format(
-        "starling run: rank 0 stopped by SIGTERM (the job was cancelled or reached its time "
-        "limit, or another rank died: see mpirun's message); the finished runs are in {}, and "
-        "{} lists the runs that were in progress; continue with --resume\n",
-        dir.string(), (dir / ranks_file_name).string());
-    ::signal(SIGTERM, on_terminate);
+void catch_stop_signals() {
+    static_assert(std::atomic<int>::is_always_lock_free);
+    struct sigaction action {};
+    action.sa_handler = note_stop_signal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND | SA_RESTART;
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+}
+
+void default_stop_signals() {
+    ::signal(SIGINT, SIG_DFL);
+    ::signal(SIGTERM, SIG_DFL);
 }
 
 struct Peer {
@@ -152,6 +158,7 @@ class Coordinator {
     void serve(const std::atomic<bool>& local_done) {
         auto pause = std::chrono::microseconds(100);
         while (true) {
+            if (const int signal_number = stop_signal.load()) stop_now(signal_number);
             {
                 std::lock_guard lock(mutex_);
                 const bool others_gone = std::all_of(peers_.begin() + 1, peers_.end(),
@@ -195,6 +202,26 @@ class Coordinator {
                     break;
             }
         }
+    }
+
+    // A stop signal: between two messages, with the directory's lock held so that no local
+    // thread is writing a line, rank 0 says what is kept and ends; mpirun then stops the other
+    // ranks. Their runs in progress are lost and redone by --resume (ranks.json names them).
+    [[noreturn]] void stop_now(int signal_number) {
+        std::lock_guard lock(mutex_);
+        const std::size_t done = directory_.done_before() + done_now_;
+        const std::string message = fmt::format(
+            "\nstarling run: rank 0 stopped by {} (a Ctrl-C, the job cancelled or at its time "
+            "limit, or another rank died: see mpirun's message) after {} of {} runs ({} done "
+            "now); they are kept in {}, and {} lists the runs that were in progress.\nContinue "
+            "with: mpirun ... starling run {} --out {} --resume\n",
+            signal_number == SIGINT ? "SIGINT" : "SIGTERM", done, matrix_.specs().size(), done_now_,
+            directory_.directory().string(), (directory_.directory() / ranks_file_name).string(),
+            matrix_.experiment().file.string(), directory_.directory().string());
+        std::fwrite(message.data(), 1, message.size(), stderr);
+        std::fflush(stderr);
+        std::fflush(stdout);
+        std::_Exit(128 + signal_number);
     }
 
     // Under mutex_: the next run to hand out, or nothing (none left, or a run failed).
@@ -401,17 +428,17 @@ RunnerOutcome run_experiment(const Experiment& experiment, const Registry& regis
     if (root) {
         outcome.runs_done_before = directory->done_before();
         outcome.dropped_torn_line = directory->dropped_torn_line();
-        outcome.interrupted = directory->interrupted();
-        if (options.log && !outcome.interrupted.empty())
-            *options.log << "starling run: " << outcome.interrupted << "\n";
+        outcome.left_in_progress = directory->interrupted();
+        if (options.log && !outcome.left_in_progress.empty())
+            *options.log << "starling run: " << outcome.left_in_progress << "\n";
         const std::size_t manifest_threads =
             runner_threads(options.threads, directory->pending().size());
         try {
             directory->start(manifest_threads);
-            say_why_when_stopped(directory->directory());
+            catch_stop_signals();
             Coordinator coordinator(*matrix, *directory, std::move(peers), threads, options);
             error = coordinator.run(outcome.runs_done_now);
-            ::signal(SIGTERM, SIG_DFL);
+            default_stop_signals();
             if (error.empty()) directory->finish(manifest_threads);
         } catch (const std::exception& e) {
             // Rank 0 cannot go on (a disk that is full, a rank that broke the protocol), and the

@@ -4,6 +4,7 @@
 
 #include "starling/error.hpp"
 #include "starling/experiment.hpp"
+#include "starling/memory_limits.hpp"
 #include "starling/path_planning/geographic_frame.hpp"
 #include "starling/path_planning/mission_files.hpp"
 #include "starling/path_planning/uav_path_problem.hpp"
@@ -26,6 +27,8 @@ namespace starling::path_planning {
 namespace {
 
 using results::number_or_null;
+using results::terms_json;
+using results::trace_json;
 
 struct Settings {
     std::map<std::string, ParameterValue> algorithm;
@@ -97,7 +100,9 @@ void write_outputs(const std::filesystem::path& folder, const AnyProblem& proble
                            p["y"].get<double>(), p["agl"].get<double>(), amsl);
     }
     results::write_file_atomically(folder / "path.csv", csv);
-    results::write_file_atomically(folder / "plan.json", plan.dump(2) + "\n");
+    results::write_file_atomically(
+        folder / "plan.json",
+        plan.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     results::write_file_atomically(
         folder / "problem.json",
         nlohmann::json{{"name", problem.name()}, {"metadata", problem.metadata()}}.dump() + "\n");
@@ -238,6 +243,9 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
     const AnyOptimizer optimizer = algorithm.make(algorithm_parameters, registry);
     const AnyEncoding encoding =
         make_encoding(registry, encoding_name, encoding_parameters, problem);
+    require_population_memory(
+        algorithm_parameters, encoding.genotype_dimension(), "--set", "",
+        fmt::format("scenario {} through encoding '{}'", scenario, encoding_name));
     const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
 
     RunOptions run_options;
@@ -245,17 +253,6 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
     const RunResult result =
         solve(problem, encoding, optimizer, termination, seed, {}, run_options, algorithm_name);
 
-    nlohmann::json terms = nlohmann::json::object();
-    for (const auto& t : result.evaluation.terms)
-        terms[t.name] = number_or_null(t.value);
-    nlohmann::json trace = {{"iteration", nlohmann::json::array()},
-                            {"evaluations", nlohmann::json::array()},
-                            {"best", nlohmann::json::array()}};
-    for (const auto& p : result.trace) {
-        trace["iteration"].push_back(p.iteration);
-        trace["evaluations"].push_back(p.evaluations);
-        trace["best"].push_back(number_or_null(p.best_fitness));
-    }
     const PathModel* model = path_problem ? &path_problem->model() : nullptr;
     const nlohmann::json plan = {
         {"format", 1},
@@ -273,7 +270,7 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
          {{"fitness", number_or_null(result.best_fitness)},
           {"feasible", result.evaluation.feasible},
           {"violation", number_or_null(result.evaluation.violation)},
-          {"terms", terms},
+          {"terms", terms_json(result.evaluation.terms)},
           {"evaluations", result.evaluations},
           {"iterations", result.iterations},
           {"stop_reason", to_string(result.stop_reason)},
@@ -281,7 +278,7 @@ int command_plan(const std::vector<std::string>& args, const Registry& registry)
         {"solution", result.solution},
         {"genotype", std::vector<double>(result.best_genotype.begin(), result.best_genotype.end())},
         {"decision", std::vector<double>(result.best_decision.begin(), result.best_decision.end())},
-        {"trace", trace},
+        {"trace", trace_json(result.trace)},
     };
 
     const std::string unit = model ? model->xy_unit() : "";

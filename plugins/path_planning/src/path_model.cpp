@@ -173,7 +173,7 @@ std::shared_ptr<const Terrain> load_scenario_terrain(const Scenario& s, CostMode
             case TerrainKind::dem:
                 return load_dem(s.terrain.dem,
                                 {mode == CostMode::reference ? DemGrid::reference : DemGrid::metric,
-                                 s.terrain.nodata_height});
+                                 s.terrain.nodata_height, s.terrain.band});
             case TerrainKind::synthetic:
                 return synthetic_terrain(s.terrain.synthetic);
             case TerrainKind::flat:
@@ -201,6 +201,18 @@ std::shared_ptr<const PathModel> build_path_model(const Scenario& s, std::option
                           fmt::format("a path needs at least 3 nodes (start, one waypoint, goal), "
                                       "not {}",
                                       m->nodes));
+    // Each evaluation walks every segment against every threat: sizes beyond these are a
+    // mistake, and are refused before a decision vector or a threat list is sized from them.
+    constexpr std::size_t max_nodes = 100000, max_threats = 100000;
+    if (m->nodes > max_nodes)
+        throw ConfigError({s.file.string(), "nodes"},
+                          fmt::format("{} nodes is {} coordinates per path; a path has at most {} "
+                                      "nodes",
+                                      m->nodes, 3 * (m->nodes - 2), max_nodes));
+    if (s.threats.size() > max_threats)
+        throw ConfigError(
+            {s.file.string(), "threats"},
+            fmt::format("{} threats; a scenario has at most {}", s.threats.size(), max_threats));
     m->terrain = load_scenario_terrain(s, m->mode);
     const Terrain& t = *m->terrain;
     const UnitConversion convert(s, m->mode, t);

@@ -1,6 +1,7 @@
 #include "starling/path_planning/scenario.hpp"
 
 #include "starling/error.hpp"
+#include "starling/yaml_reading.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -23,50 +24,12 @@ namespace {
 namespace fs = std::filesystem;
 using Where = ConfigLocation;
 
-void require_map(const YAML::Node& node, const Where& where) {
-    if (!node.IsMap()) throw ConfigError(where, "expected a mapping of keys to values");
-}
-
-void check_keys(const YAML::Node& node, const std::set<std::string>& allowed, const Where& where) {
-    for (const auto& kv : node) {
-        const std::string key = kv.first.as<std::string>();
-        if (!allowed.count(key))
-            throw ConfigError(where.child(key), fmt::format("unknown key; expected one of: {}",
-                                                            fmt::join(allowed, ", ")));
-    }
-}
-
-std::string text(const YAML::Node& node, const Where& where) {
-    if (!node.IsScalar()) throw ConfigError(where, "expected a single value");
-    return node.Scalar();
-}
-
-struct Range {
-    std::optional<double> min;
-    bool min_exclusive = false;
-    std::optional<double> max;
-};
-
-double real(const YAML::Node& node, const Where& where, Range range = {}) {
-    const std::string t = text(node, where);
-    double v = 0.0;
-    try {
-        v = node.as<double>();
-    } catch (const YAML::Exception&) {
-        throw ConfigError(where, fmt::format("cannot read '{}' as a number", t));
-    }
-    if (!std::isfinite(v))
-        throw ConfigError(where, fmt::format("expected a finite number, got {}", t));
-    if (range.min && (range.min_exclusive ? !(v > *range.min) : !(v >= *range.min)))
-        throw ConfigError(where, fmt::format("expected a number {} {}, got {}",
-                                             range.min_exclusive ? ">" : ">=", *range.min, t));
-    if (range.max && !(v <= *range.max))
-        throw ConfigError(where, fmt::format("expected a number <= {}, got {}", *range.max, t));
-    return v;
-}
+using yaml::check_keys;
+using yaml::Range;
+using yaml::require_map;
 
 std::uint64_t whole(const YAML::Node& node, const Where& where, double min) {
-    const double v = real(node, where, {min});
+    const double v = yaml::finite_real(node, where, {min});
     if (v != std::floor(v) || v > 9.0e15)
         throw ConfigError(where, fmt::format("expected a whole number, got {}", node.Scalar()));
     return std::uint64_t(v);
@@ -78,7 +41,7 @@ std::array<double, N> reals(const YAML::Node& node, const Where& where, const ch
         throw ConfigError(where, fmt::format("expected a list of {} numbers: {}", N, meaning));
     std::array<double, N> out{};
     for (std::size_t i = 0; i < N; ++i)
-        out[i] = real(node[i], where.index(i));
+        out[i] = yaml::finite_real(node[i], where.index(i));
     return out;
 }
 
@@ -87,9 +50,9 @@ GeographicPoint read_latitude_longitude(const YAML::Node& node, const Where& whe
                                         double latitude_limit = 90.0) {
     if (!node["latitude"] || !node["longitude"])
         throw ConfigError(where, "give both 'latitude' and 'longitude' (WGS84 decimal degrees)");
-    return {
-        real(node["latitude"], where.child("latitude"), {-latitude_limit, false, latitude_limit}),
-        real(node["longitude"], where.child("longitude"), {-180.0, false, 180.0})};
+    return {yaml::finite_real(node["latitude"], where.child("latitude"),
+                              {-latitude_limit, false, latitude_limit}),
+            yaml::finite_real(node["longitude"], where.child("longitude"), {-180.0, false, 180.0})};
 }
 
 // A built-in terrain's origin. Within +-85 degrees: its local transverse Mercator needs it.
@@ -125,8 +88,8 @@ Placement read_placement(const YAML::Node& node, const Where& where, std::set<st
             throw ConfigError(where, fmt::format("missing '{}' (or give latitude and longitude "
                                                  "instead of x and y)",
                                                  key));
-    p.x = real(node["x"], where.child("x"));
-    p.y = real(node["y"], where.child("y"));
+    p.x = yaml::finite_real(node["x"], where.child("x"));
+    p.y = yaml::finite_real(node["y"], where.child("y"));
     return p;
 }
 
@@ -149,23 +112,25 @@ EndpointSpec parse_endpoint(const YAML::Node& node, const Where& where) {
     e.y = p.y;
     e.geographic = p.geographic;
     if (!node["height"]) throw ConfigError(where, "missing 'height' (metres above the ground)");
-    e.height = real(node["height"], where.child("height"));
+    e.height = yaml::finite_real(node["height"], where.child("height"));
     return e;
 }
 
 TerrainSpec parse_terrain(const YAML::Node& node, const Where& where, const fs::path& folder) {
     require_map(node, where);
     TerrainSpec t;
-    const std::string type = node["type"] ? text(node["type"], where.child("type")) : "";
+    const std::string type = node["type"] ? yaml::scalar(node["type"], where.child("type")) : "";
     const Range positive{0.0, true};
     if (type == "dem") {
-        check_keys(node, {"type", "file", "nodata_height"}, where);
+        check_keys(node, {"type", "file", "nodata_height", "band"}, where);
         if (!node["file"]) throw ConfigError(where, "a 'dem' terrain needs 'file' (a GeoTIFF)");
-        const fs::path file = text(node["file"], where.child("file"));
+        const fs::path file = yaml::scalar(node["file"], where.child("file"));
         t.kind = TerrainKind::dem;
         t.dem = (file.is_absolute() ? file : folder / file).lexically_normal();
         if (node["nodata_height"])
-            t.nodata_height = real(node["nodata_height"], where.child("nodata_height"));
+            t.nodata_height =
+                yaml::finite_real(node["nodata_height"], where.child("nodata_height"));
+        if (node["band"]) t.band = yaml::scalar(node["band"], where.child("band"));
     } else if (type == "synthetic") {
         check_keys(node,
                    {"type", "seed", "width", "depth", "resolution", "base", "relief", "origin"},
@@ -173,22 +138,29 @@ TerrainSpec parse_terrain(const YAML::Node& node, const Where& where, const fs::
         t.kind = TerrainKind::synthetic;
         auto& s = t.synthetic;
         if (node["seed"]) s.seed = whole(node["seed"], where.child("seed"), 0.0);
-        if (node["width"]) s.width = real(node["width"], where.child("width"), positive);
-        if (node["depth"]) s.depth = real(node["depth"], where.child("depth"), positive);
+        if (node["width"])
+            s.width = yaml::finite_real(node["width"], where.child("width"), positive);
+        if (node["depth"])
+            s.depth = yaml::finite_real(node["depth"], where.child("depth"), positive);
         if (node["resolution"])
-            s.resolution = real(node["resolution"], where.child("resolution"), positive);
-        if (node["base"]) s.base = real(node["base"], where.child("base"));
-        if (node["relief"]) s.relief = real(node["relief"], where.child("relief"), {0.0});
+            s.resolution =
+                yaml::finite_real(node["resolution"], where.child("resolution"), positive);
+        if (node["base"]) s.base = yaml::finite_real(node["base"], where.child("base"));
+        if (node["relief"])
+            s.relief = yaml::finite_real(node["relief"], where.child("relief"), {0.0});
         if (node["origin"]) s.origin = geographic_point(node["origin"], where.child("origin"));
     } else if (type == "flat") {
         check_keys(node, {"type", "height", "width", "depth", "resolution", "origin"}, where);
         t.kind = TerrainKind::flat;
         auto& f = t.flat;
-        if (node["height"]) f.height = real(node["height"], where.child("height"));
-        if (node["width"]) f.width = real(node["width"], where.child("width"), positive);
-        if (node["depth"]) f.depth = real(node["depth"], where.child("depth"), positive);
+        if (node["height"]) f.height = yaml::finite_real(node["height"], where.child("height"));
+        if (node["width"])
+            f.width = yaml::finite_real(node["width"], where.child("width"), positive);
+        if (node["depth"])
+            f.depth = yaml::finite_real(node["depth"], where.child("depth"), positive);
         if (node["resolution"])
-            f.resolution = real(node["resolution"], where.child("resolution"), positive);
+            f.resolution =
+                yaml::finite_real(node["resolution"], where.child("resolution"), positive);
         if (node["origin"]) f.origin = geographic_point(node["origin"], where.child("origin"));
     } else {
         throw ConfigError(where.child("type"),
@@ -208,9 +180,9 @@ ThreatSpec parse_threat(const YAML::Node& node, const Where& where) {
     t.y = p.y;
     t.geographic = p.geographic;
     if (!node["radius"]) throw ConfigError(where, "a threat needs 'radius'");
-    t.radius = real(node["radius"], where.child("radius"), {0.0, true});
+    t.radius = yaml::finite_real(node["radius"], where.child("radius"), {0.0, true});
     if (node["height"] && !node["height"].IsNull())
-        t.height = real(node["height"], where.child("height"), {0.0, true});
+        t.height = yaml::finite_real(node["height"], where.child("height"), {0.0, true});
     return t;
 }
 
@@ -229,23 +201,26 @@ CostSettings parse_cost(const YAML::Node& node, const Where& where) {
     }
     const Range nonnegative{0.0};
     if (node["drone_size"])
-        c.drone_size = real(node["drone_size"], where.child("drone_size"), nonnegative);
+        c.drone_size =
+            yaml::finite_real(node["drone_size"], where.child("drone_size"), nonnegative);
     if (node["danger_distance"])
         c.danger_distance =
-            real(node["danger_distance"], where.child("danger_distance"), nonnegative);
+            yaml::finite_real(node["danger_distance"], where.child("danger_distance"), nonnegative);
     if (node["turn_weight"])
-        c.turn_weight = real(node["turn_weight"], where.child("turn_weight"), nonnegative);
+        c.turn_weight =
+            yaml::finite_real(node["turn_weight"], where.child("turn_weight"), nonnegative);
     if (node["climb_weight"])
-        c.climb_weight = real(node["climb_weight"], where.child("climb_weight"), nonnegative);
+        c.climb_weight =
+            yaml::finite_real(node["climb_weight"], where.child("climb_weight"), nonnegative);
     if (node["turn_threshold"])
-        c.turn_threshold =
-            real(node["turn_threshold"], where.child("turn_threshold"), {0.0, false, 180.0});
+        c.turn_threshold = yaml::finite_real(node["turn_threshold"], where.child("turn_threshold"),
+                                             {0.0, false, 180.0});
     if (node["climb_threshold"])
-        c.climb_threshold =
-            real(node["climb_threshold"], where.child("climb_threshold"), {0.0, false, 180.0});
+        c.climb_threshold = yaml::finite_real(node["climb_threshold"],
+                                              where.child("climb_threshold"), {0.0, false, 180.0});
     if (node["ground_clearance"])
-        c.ground_clearance =
-            real(node["ground_clearance"], where.child("ground_clearance"), nonnegative);
+        c.ground_clearance = yaml::finite_real(node["ground_clearance"],
+                                               where.child("ground_clearance"), nonnegative);
     return c;
 }
 
@@ -254,15 +229,7 @@ CostSettings parse_cost(const YAML::Node& node, const Where& where) {
 Scenario load_scenario(const std::filesystem::path& path) {
     const fs::path file = fs::absolute(path).lexically_normal();
     const Where top{file.string(), ""};
-    std::error_code ec;
-    if (!fs::exists(file, ec)) throw ConfigError(top, "scenario file not found");
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(file.string());
-    } catch (const YAML::Exception& e) {
-        throw ConfigError(top, fmt::format("not valid YAML (line {}, column {}): {}",
-                                           e.mark.line + 1, e.mark.column + 1, e.msg));
-    }
+    const YAML::Node root = yaml::load_file(file, "scenario file");
     if (!root || root.IsNull()) throw ConfigError(top, "the scenario file is empty");
     require_map(root, top);
     check_keys(root,
@@ -272,10 +239,11 @@ Scenario load_scenario(const std::filesystem::path& path) {
 
     Scenario s;
     s.file = file;
-    s.name = root["name"] ? text(root["name"], top.child("name")) : file.stem().string();
-    if (root["description"]) s.description = text(root["description"], top.child("description"));
+    s.name = root["name"] ? yaml::scalar(root["name"], top.child("name")) : file.stem().string();
+    if (root["description"])
+        s.description = yaml::scalar(root["description"], top.child("description"));
     if (root["mode"]) {
-        const std::string mode = text(root["mode"], top.child("mode"));
+        const std::string mode = yaml::scalar(root["mode"], top.child("mode"));
         if (mode == "reference")
             s.mode = CostMode::reference;
         else if (mode == "safe")
@@ -285,7 +253,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
                               fmt::format("unknown mode '{}'; expected reference or safe", mode));
     }
     if (root["units"]) {
-        const std::string units = text(root["units"], top.child("units"));
+        const std::string units = yaml::scalar(root["units"], top.child("units"));
         if (units == "pixel")
             s.units = Units::pixel;
         else if (units == "metre")
@@ -309,8 +277,8 @@ Scenario load_scenario(const std::filesystem::path& path) {
         const YAML::Node a = root["altitude"];
         require_map(a, where);
         check_keys(a, {"min", "max"}, where);
-        if (a["min"]) s.altitude_min = real(a["min"], where.child("min"), {0.0});
-        if (a["max"]) s.altitude_max = real(a["max"], where.child("max"), {0.0});
+        if (a["min"]) s.altitude_min = yaml::finite_real(a["min"], where.child("min"), {0.0});
+        if (a["max"]) s.altitude_max = yaml::finite_real(a["max"], where.child("max"), {0.0});
         if (!(s.altitude_max > s.altitude_min))
             throw ConfigError(where, fmt::format("max ({}) must be greater than min ({})",
                                                  s.altitude_max, s.altitude_min));

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -99,6 +100,12 @@ Terrain::Terrain(std::size_t columns, std::size_t rows, std::vector<float> heigh
         throw Error("terrain: height grid size does not match columns x rows");
     if (!(spacing_x_ > 0.0) || !(spacing_y_ > 0.0))
         throw Error(fmt::format("terrain {}: pixel size must be positive", origin_.description));
+    for (std::size_t i = 0; i < heights.size(); ++i)
+        if (!std::isfinite(heights[i]))
+            throw Error(
+                fmt::format("terrain {}: the height at column {}, row {} is not a finite "
+                            "number",
+                            origin_.description, i % columns_ + 1, i / columns_ + 1));
     const auto [lo, hi] = std::minmax_element(heights.begin(), heights.end());
     min_height_ = *lo;
     max_height_ = *hi;

@@ -278,42 +278,76 @@ def _parse_run(record, where):
                      violation=violation)
 
 
+def record_problem(record):
+    """Why a parsed line is not a run record ('' when it is one): the rules of
+    docs/results-format.md, shared with the C++ reader (framework/src/results.cpp)."""
+    if not isinstance(record, dict):
+        return "not a JSON object"
+    for key in ("problem", "algorithm"):
+        if not isinstance(record.get(key), str):
+            return f"has no string '{key}'"
+    run = record.get("run")
+    if not isinstance(run, int) or isinstance(run, bool) or run < 0:
+        return "has no whole number 'run' >= 0"
+    best = record.get("best_fitness", "absent")
+    if best is not None and (not isinstance(best, (int, float)) or isinstance(best, bool)):
+        return "has no 'best_fitness' (a number or null)"
+    return ""
+
+
+def read_run_lines(path):
+    """The run records of runs.jsonl by the shared rules (docs/results-format.md, "Reading
+    runs.jsonl"): returns (records, torn) with records a list of (line number, record). Raises
+    ReportError for damage: an invalid line before the last, or a run given twice."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except OSError as e:
+        raise ReportError(f"{path}: cannot be read: {e.strerror}")
+    lines = data.split(b"\n")
+    tail = lines.pop()  # the bytes after the last newline: a torn write unless blank
+    torn = bool(tail.strip(b" \t\r"))
+    records = []
+    seen = {}
+    for number, raw in enumerate(lines, start=1):
+        if not raw.strip(b" \t\r"):
+            continue
+        try:
+            record = json.loads(raw.decode("utf-8"))
+            problem = record_problem(record)
+        except UnicodeDecodeError:
+            problem = "not valid UTF-8"
+        except ValueError as e:
+            problem = f"not valid JSON: {getattr(e, 'msg', e)}"
+        if problem:
+            if not torn and all(not rest.strip(b" \t\r") for rest in lines[number:]):
+                return records, True  # a complete but invalid last line: torn as well
+            raise ReportError(f"{path} line {number}: not a run record ({problem}); the file is "
+                              f"damaged: only the last line may be torn")
+        key = (record["problem"], record["algorithm"], record["run"])
+        if key in seen:
+            raise ReportError(f"{path} line {number}: repeats run {key[2]} of problem '{key[0]}' "
+                              f"x algorithm '{key[1]}' (first on line {seen[key]}); a runner "
+                              f"never writes a run twice, so the file was edited or joined: keep "
+                              f"one of the two lines")
+        seen[key] = number
+        records.append((number, record))
+    return records, torn
+
+
 def _read_runs(directory, warnings):
     path = os.path.join(directory, "runs.jsonl")
     if not os.path.exists(path):
         return []
-    try:
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-    except OSError as e:
-        raise ReportError(f"{path}: cannot be read: {e.strerror}")
-    lines = text.split("\n")
-    # A line without its newline at the very end is a run being written when the runner was
-    # stopped; like `starling run --resume`, drop it if it does not parse.
-    torn_candidate = len(lines) - 1 if lines and lines[-1] != "" else None
+    records, torn = read_run_lines(path)
+    if torn:
+        # A run being written when the runner was stopped; `starling run --resume` redoes it.
+        warnings.append(f"{path}: the last line is incomplete or invalid (a run cut off when "
+                        f"the experiment stopped); it is ignored.")
     runs = []
-    seen = {}
-    for number, line in enumerate(lines, start=1):
-        if not line.strip():
-            continue
-        where = f"{path} line {number}"
-        try:
-            record = json.loads(line)
-        except json.JSONDecodeError as e:
-            if number - 1 == torn_candidate:
-                warnings.append(f"{path}: the last line is incomplete (a run cut off when the "
-                                f"experiment stopped); it is ignored.")
-                continue
-            raise ReportError(f"{where}: not valid JSON: {e.msg} (column {e.colno})")
-        run = _parse_run(record, where)
+    for number, record in records:
+        run = _parse_run(record, f"{path} line {number}")
         run.line = number
-        key = (run.problem, run.algorithm, run.run)
-        if key in seen:
-            warnings.append(f"{path} line {number}: problem {run.problem}, algorithm "
-                            f"{run.algorithm}, run {run.run} already appeared on line "
-                            f"{seen[key]}; the later line is ignored.")
-            continue
-        seen[key] = number
         runs.append(run)
     return runs
 

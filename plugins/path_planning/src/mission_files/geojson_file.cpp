@@ -87,7 +87,9 @@ std::string geojson_text(const Mission& mission) {
 
     const json collection = {
         {"type", "FeatureCollection"}, {"name", mission.name}, {"features", features}};
-    return collection.dump(2) + "\n";
+    // A scenario's name or path may hold bytes that are not UTF-8: replaced by U+FFFD, never an
+    // exception (found by fuzzing: fuzz/regressions/mission_writers/).
+    return collection.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace starling::path_planning

@@ -7,6 +7,7 @@
 #include "starling/error.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 #include <fmt/format.h>
 #include <kml/dom.h>
@@ -61,15 +62,56 @@ std::string altitudes(const MissionWaypoint& w) {
                         : std::string());
 }
 
+// XML 1.0 text: valid UTF-8 without the characters XML forbids (C0 controls other than tab,
+// line feed and carriage return; U+FFFE, U+FFFF). A scenario's name or path may hold any bytes;
+// each one that does not fit becomes U+FFFD, so the file always parses (found by fuzzing:
+// fuzz/regressions/mission_writers/).
+std::string xml_text(const std::string& in) {
+    static const std::string replacement = "\xEF\xBF\xBD";
+    std::string out;
+    out.reserve(in.size());
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(in[i]); };
+    for (std::size_t i = 0; i < in.size();) {
+        const unsigned char c = byte(i);
+        std::size_t length = c < 0x80           ? 1
+                             : (c >> 5) == 0x6  ? 2
+                             : (c >> 4) == 0xE  ? 3
+                             : (c >> 3) == 0x1E ? 4
+                                                : 0;
+        std::uint32_t code = length == 1   ? c
+                             : length == 2 ? c & 0x1F
+                             : length == 3 ? c & 0x0F
+                                           : c & 0x07;
+        bool valid = length > 0 && i + length <= in.size();
+        for (std::size_t k = 1; valid && k < length; ++k) {
+            valid = (byte(i + k) & 0xC0) == 0x80;
+            code = (code << 6) | (byte(i + k) & 0x3F);
+        }
+        static constexpr std::uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+        if (valid)
+            valid = code >= smallest[length] && code <= 0x10FFFF &&
+                    !(code >= 0xD800 && code <= 0xDFFF) && code != 0xFFFE && code != 0xFFFF &&
+                    !(code < 0x20 && code != 0x09 && code != 0x0A && code != 0x0D);
+        if (valid) {
+            out.append(in, i, length);
+            i += length;
+        } else {
+            out += replacement;
+            ++i;
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
 std::string kml_text(const Mission& mission) {
     kmldom::DocumentPtr document = factory().CreateDocument();
-    document->set_name(mission.name);
+    document->set_name(xml_text(mission.name));
     document->set_description(
         fmt::format("Planned by starling on scenario {} ({} mode): cost {:.6g}, {}. Altitudes are "
                     "AMSL from the planner's DEM; Google Earth's own terrain may differ from it.",
-                    mission.scenario_file, mission.mode, mission.cost,
+                    xml_text(mission.scenario_file), xml_text(mission.mode), mission.cost,
                     mission.feasible ? "feasible" : "INFEASIBLE"));
     // KML colours are aabbggrr.
     document->add_styleselector(style("path", kmlbase::Color32(0xff, 0x00, 0x00, 0xff), 3.0,

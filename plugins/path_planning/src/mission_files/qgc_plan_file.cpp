@@ -84,7 +84,7 @@ std::string qgc_plan_text(const Mission& mission) {
         {"geoFence", {{"version", 2}, {"circles", circles}, {"polygons", json::array()}}},
         {"rallyPoints", {{"version", 2}, {"points", json::array()}}},
     };
-    return plan.dump(4) + "\n";
+    return plan.dump(4, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace starling::path_planning

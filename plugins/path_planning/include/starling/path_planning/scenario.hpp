@@ -26,8 +26,9 @@ std::string to_string(Units units);
 
 struct TerrainSpec {
     TerrainKind kind = TerrainKind::synthetic;
-    std::filesystem::path dem;  // DEM: the file, resolved against the scenario's folder
-    double nodata_height = 0.0;
+    std::filesystem::path dem;            // DEM: the file, resolved against the scenario's folder
+    std::optional<double> nodata_height;  // DEM: fill height for nodata pixels; unset refuses them
+    std::string band;                     // DEM: the band of heights by name; empty: the only one
     SyntheticTerrainOptions synthetic;
     FlatTerrainOptions flat;
 };

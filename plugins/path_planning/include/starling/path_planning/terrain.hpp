@@ -32,7 +32,8 @@ struct TerrainOrigin {
     TerrainKind kind = TerrainKind::flat;
     std::filesystem::path file;  // DEM only
     std::string description;     // one line: "DEM x.tif (1045 x 879, 5 m)", "synthetic, seed 3"
-    std::size_t nodata_replaced = 0;    // pixels that were nodata (or NaN) and got nodata_height
+    std::size_t nodata_replaced = 0;  // source pixels that were nodata (or NaN, infinite)
+    std::size_t filled = 0;  // grid pixels given a fill height (holes, and a warp's corners)
     std::size_t negative_replaced = 0;  // pixels set from a negative value to 0 (reference grid)
 };
 
@@ -162,17 +163,29 @@ enum class DemGrid { metric, reference };
 
 struct DemOptions {
     DemGrid grid = DemGrid::metric;
-    // Nodata pixels (the band's nodata value, NaN or infinite) get this height. The default 0
-    // reads them as sea level, which is what they are along the coast of island DEMs.
-    double nodata_height = 0.0;
+    // Nodata pixels (the band's nodata value, NaN or infinite) in the source: refused when unset
+    // (a silently invented ground is worse than an error); when set, they get this height (0
+    // reads them as sea level, which is what they are along the coast of island DEMs). Pixels a
+    // warp adds outside the source's footprint get it too, or else the DEM's lowest height.
+    std::optional<double> nodata_height;
+    // The band of heights, by its name (GDAL band description); empty: the raster must have
+    // exactly one band.
+    std::string band;
 };
 
-// Reads a single-band GeoTIFF (or any raster GDAL reads) as terrain. Throws starling::Error
-// naming the file when it is missing, unreadable, has more than one band, no CRS or
-// geotransform, a projected CRS not in metres, or fewer than 2 x 2 pixels. Results are cached
-// per (file, modification time, options) for the life of the process.
+// Reads a GeoTIFF (or any raster GDAL reads) as terrain. Throws starling::Error naming the file
+// when it is missing or unreadable; has several bands and none is named (or the named one is
+// absent); has no CRS or geotransform, a projected CRS not in metres, a zero, non-finite or
+// mirrored pixel size (or, in the reference grid, a rotated or sheared one); fewer than 2 x 2 or
+// more than 100 million pixels; no valid pixel, nodata holes without nodata_height, a height
+// beyond +-12 km, or one height everywhere. Results are cached per (file, modification time,
+// options) for the life of the process.
 std::shared_ptr<const Terrain> load_dem(const std::filesystem::path& file,
                                         const DemOptions& options = {});
+// The same reading and checks for any name GDAL opens (a /vsimem/ buffer, say), without the
+// cache: the fuzzing harness's way in (fuzz/harnesses/dem_loader.cpp).
+std::shared_ptr<const Terrain> read_dem_raster(const std::string& gdal_name,
+                                               const DemOptions& options = {});
 
 // Hills, ridges and valleys of realistic scale, the same for the same options on every run.
 struct SyntheticTerrainOptions {

@@ -1,0 +1,2 @@
+problems: [sphere]
+algorithms: [pso]
