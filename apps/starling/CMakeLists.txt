@@ -8,6 +8,7 @@ add_executable(starling
   builtin_components.cpp
   command_list.cpp
   command_run.cpp
+  stop_signals.cpp
   command_stats.cpp
   command_report.cpp
   command_merge.cpp

@@ -1,5 +1,6 @@
 #include "commands.hpp"
 #include "run_arguments.hpp"
+#include "stop_signals.hpp"
 
 #include "starling/analysis.hpp"
 #include "starling/mpi_environment.hpp"
@@ -10,9 +11,6 @@
 #include <boost/program_options.hpp>
 
 #include <signal.h>
-#include <unistd.h>
-
-#include <atomic>
 
 #include <iostream>
 #include <sstream>
@@ -20,29 +18,6 @@
 namespace po = boost::program_options;
 
 namespace starling::cli {
-
-namespace {
-
-// SIGINT (Ctrl-C) and SIGTERM: the first asks the runner to stop cleanly (a line being written
-// is finished; runs in progress are dropped and redone by --resume); the handler then resets,
-// so a second one ends the process at once (at worst a torn last line, which --resume drops).
-std::atomic<int> stop_signal{0};
-
-extern "C" void request_stop(int signal) {
-    stop_signal.store(signal);
-}
-
-void catch_stop_signals() {
-    static_assert(std::atomic<int>::is_always_lock_free);
-    struct sigaction action {};
-    action.sa_handler = request_stop;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND | SA_RESTART;
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
-}
-
-}  // namespace
 
 RunArguments read_run_arguments(const std::vector<std::string>& args) {
     po::options_description options(

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "run_arguments.hpp"
+#include "stop_signals.hpp"
 
 #include "starling/error.hpp"
 #include "starling/mpi_runner.hpp"
@@ -78,6 +79,12 @@ int command_run_mpi(const std::vector<std::string>& args, const Registry& regist
             experiment->algorithms.size(), experiment->runs, session.size(), threads,
             runner.output_directory->string());
         std::fflush(stdout);
+    }
+    if (root) {
+        // Rank 0 writes the results; it stops between two lines (the other ranks hold nothing
+        // and keep the signals' default: they end at once).
+        catch_stop_signals();
+        runner.interrupt = &stop_signal;
     }
     try {
         const RunnerOutcome outcome = mpi::run_experiment(*experiment, registry, runner, session);

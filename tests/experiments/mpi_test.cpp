@@ -2,6 +2,7 @@
 // ranks): the same bytes as `starling run --threads 1` for every K, a whole job killed at a
 // third and resumed under MPI, a rank killed and named on --resume, and the refusals.
 
+#include "child_process.hpp"
 #include "cluster_fixtures.hpp"
 #include "experiment_fixtures.hpp"
 
@@ -10,9 +11,7 @@
 
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <fmt/format.h>
@@ -20,11 +19,10 @@
 #include <chrono>
 #include <thread>
 
-extern char** environ;
-
 using namespace starling;
 using starling::testing::csv_without_wall_time;
 using starling::testing::jsonl_without_timing;
+using starling::testing::lines_in;
 using starling::testing::manifest_without_timing;
 using starling::testing::quoted;
 using starling::testing::read_text;
@@ -95,25 +93,7 @@ pid_t spawn_mpi(int ranks, const std::vector<std::string>& args,
                 const std::string& output = "/dev/null") {
     auto words = mpirun(ranks);
     words.insert(words.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& w : words)
-        argv.push_back(w.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, words[0].c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    REQUIRE(rc == 0);
-    return pid;
-}
-
-std::size_t lines_in(const std::filesystem::path& file) {
-    const std::string text = read_text(file);
-    return std::size_t(std::count(text.begin(), text.end(), '\n'));
+    return testing::spawn_process(std::move(words), output, output);
 }
 
 void wait_for_lines(const std::filesystem::path& file, std::size_t lines) {

@@ -18,21 +18,12 @@
 using namespace starling;
 using namespace starling::path_planning;
 
+using starling::testing::plane;
+using starling::testing::projected_spec;
 using starling::testing::RasterSpec;
 using starling::testing::write_geotiff;
 
 namespace {
-
-RasterSpec projected_spec() {
-    RasterSpec s;
-    s.epsg_crs = "EPSG:32633";
-    s.geotransform = {500000.0, 30.0, 0.0, 4600000.0, 0.0, -30.0};
-    return s;
-}
-
-double plane(int c, int r) {
-    return 100.0 + 2.0 * c - 3.0 * r;
-}
 
 std::string error_of(const std::filesystem::path& file, const DemOptions& options = {}) {
     try {

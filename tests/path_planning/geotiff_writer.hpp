@@ -25,6 +25,19 @@ struct RasterSpec {
     double band_step = 0.0;               // band b holds height(c, r) + band_step * (b - 1)
 };
 
+// 20 x 10 pixels of 30 m in WGS 84 / UTM zone 33N (metres), north up.
+inline RasterSpec projected_spec() {
+    RasterSpec s;
+    s.epsg_crs = "EPSG:32633";
+    s.geotransform = {500000.0, 30.0, 0.0, 4600000.0, 0.0, -30.0};
+    return s;
+}
+
+// A plane in pixels: bilinear interpolation reproduces it exactly.
+inline double plane(int c, int r) {
+    return 100.0 + 2.0 * c - 3.0 * r;
+}
+
 // Writes a Float32 GeoTIFF whose pixel (c, r) holds height(c, r).
 template <class Height>
 std::filesystem::path write_geotiff(const std::filesystem::path& file, const RasterSpec& spec,

@@ -13,24 +13,10 @@
 using namespace starling;
 using namespace starling::path_planning;
 
+using starling::testing::plane;
+using starling::testing::projected_spec;
 using starling::testing::RasterSpec;
 using starling::testing::write_geotiff;
-
-namespace {
-
-RasterSpec projected_spec() {
-    RasterSpec s;
-    s.epsg_crs = "EPSG:32633";  // WGS 84 / UTM zone 33N, metres
-    s.geotransform = {500000.0, 30.0, 0.0, 4600000.0, 0.0, -30.0};
-    return s;
-}
-
-// A plane in pixels: bilinear interpolation reproduces it exactly.
-double plane(int c, int r) {
-    return 100.0 + 2.0 * c - 3.0 * r;
-}
-
-}  // namespace
 
 TEST_CASE("a projected GeoTIFF loads in metres with bilinear heights", "[path_planning][terrain]") {
     testing::TemporaryFolder folder;

@@ -36,8 +36,7 @@ std::string scalar(const YAML::Node& node, const ConfigLocation& where);
 template <class T>
 T number(const YAML::Node& node, const ConfigLocation& where, const char* expected);
 extern template double number<double>(const YAML::Node&, const ConfigLocation&, const char*);
-extern template long long number<long long>(const YAML::Node&, const ConfigLocation&,
-                                            const char*);
+extern template long long number<long long>(const YAML::Node&, const ConfigLocation&, const char*);
 
 // Bounds for `finite_real`: inclusive unless said otherwise.
 struct Range {

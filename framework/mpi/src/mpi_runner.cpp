@@ -65,32 +65,6 @@ std::string receive_bytes(const MPI_Status& probed) {
     return bytes;
 }
 
-// SIGTERM (mpirun sends it to every rank when one dies or the job is cancelled, as Slurm does
-// at a job's time limit; mpirun turns a Ctrl-C into it) and SIGINT on rank 0: the handler only
-// notes the signal; the coordinator stops between two messages, so the line being written is
-// finished, says what is kept and exits. The handler resets, so a second signal ends the
-// process at once (at worst a torn last line, which --resume drops).
-std::atomic<int> stop_signal{0};
-
-extern "C" void note_stop_signal(int signal_number) {
-    stop_signal.store(signal_number);
-}
-
-void catch_stop_signals() {
-    static_assert(std::atomic<int>::is_always_lock_free);
-    struct sigaction action {};
-    action.sa_handler = note_stop_signal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND | SA_RESTART;
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
-}
-
-void default_stop_signals() {
-    ::signal(SIGINT, SIG_DFL);
-    ::signal(SIGTERM, SIG_DFL);
-}
-
 struct Peer {
     std::string host;
     long pid = 0;
@@ -109,7 +83,8 @@ class Coordinator {
           pending_(directory.pending().begin(), directory.pending().end()),
           threads_(threads),
           progress_(options.log, options.progress, matrix.specs().size(), directory.done_before()),
-          started_(utc_now()) {}
+          started_(utc_now()),
+          interrupt_(options.interrupt) {}
 
     // Returns the first failure ("" for none) once every rank has stopped.
     std::string run(std::size_t& done_now) {
@@ -158,7 +133,8 @@ class Coordinator {
     void serve(const std::atomic<bool>& local_done) {
         auto pause = std::chrono::microseconds(100);
         while (true) {
-            if (const int signal_number = stop_signal.load()) stop_now(signal_number);
+            if (interrupt_)
+                if (const int signal_number = interrupt_->load()) stop_now(signal_number);
             {
                 std::lock_guard lock(mutex_);
                 const bool others_gone = std::all_of(peers_.begin() + 1, peers_.end(),
@@ -204,9 +180,11 @@ class Coordinator {
         }
     }
 
-    // A stop signal: between two messages, with the directory's lock held so that no local
-    // thread is writing a line, rank 0 says what is kept and ends; mpirun then stops the other
-    // ranks. Their runs in progress are lost and redone by --resume (ranks.json names them).
+    // A stop signal (rank 0's command catches SIGINT and SIGTERM; mpirun sends SIGTERM to every
+    // rank when one dies or the job is cancelled, Slurm at a job's time limit): between two
+    // messages, with the directory's lock held so that no local thread is writing a line, rank 0
+    // says what is kept and ends; mpirun then stops the other ranks. Their runs in progress are
+    // lost and redone by --resume (ranks.json names them).
     [[noreturn]] void stop_now(int signal_number) {
         std::lock_guard lock(mutex_);
         const std::size_t done = directory_.done_before() + done_now_;
@@ -275,6 +253,7 @@ class Coordinator {
     std::mutex mutex_;  // everything above that changes, and the directory
     std::string error_;
     std::size_t done_now_ = 0;
+    const std::atomic<int>* interrupt_;  // a stop signal caught, or 0 (RunnerOptions::interrupt)
 };
 
 // Any other rank: asks for runs while it has a free thread, runs them, sends them back.
@@ -435,10 +414,8 @@ RunnerOutcome run_experiment(const Experiment& experiment, const Registry& regis
             runner_threads(options.threads, directory->pending().size());
         try {
             directory->start(manifest_threads);
-            catch_stop_signals();
             Coordinator coordinator(*matrix, *directory, std::move(peers), threads, options);
             error = coordinator.run(outcome.runs_done_now);
-            default_stop_signals();
             if (error.empty()) directory->finish(manifest_threads);
         } catch (const std::exception& e) {
             // Rank 0 cannot go on (a disk that is full, a rank that broke the protocol), and the
