@@ -1,6 +1,7 @@
 # algorithms: optimizers. Each knows only framework/.
 add_library(starling_algorithms
   src/pso.cpp
+  src/spso_plus.cpp
   src/qpso.cpp
   src/ga.cpp
   src/de.cpp

@@ -7,6 +7,7 @@
 #include "starling/algorithms/lshade.hpp"
 #include "starling/algorithms/pso.hpp"
 #include "starling/algorithms/qpso.hpp"
+#include "starling/algorithms/spso_plus.hpp"
 
 namespace starling::algorithms {
 
@@ -41,6 +42,12 @@ void register_components(Registry& registry) {
     add_plain<Pso>(registry, "spso",
                    "spherical vector-based PSO: pso with the spherical-chain encoding",
                    "spherical-chain", "Phung & Ha 2021, section 4", public_code_defaults);
+    add_plain<SpsoPlus>(registry, "spso-plus",
+                        "SPSO against premature convergence: neighbourhood topology, restarts on "
+                        "stagnation, opposition-based start, local search on the best (each "
+                        "switchable)",
+                        "spherical-chain", "beyond Phung & Ha 2021: docs/algorithms.md",
+                        public_code_defaults);
     add_plain<Pso>(registry, "theta-pso",
                    "phase angle-encoded PSO: pso with the phase-angle encoding", "phase-angle",
                    "Wei et al. 2008; Phung & Ha 2021, section 3.2");

@@ -9,6 +9,7 @@ starling_add_test(NAME algorithms_tests
     test_ga_operators.cpp
     test_schedules.cpp
     test_registration.cpp
+    test_spso_plus.cpp
   LIBRARIES starling::algorithms)
 # The schedule test reads the internal run-length helper.
 target_include_directories(algorithms_tests PRIVATE ${PROJECT_SOURCE_DIR}/algorithms/src)

@@ -1,0 +1,96 @@
+#pragma once
+// spso-plus: the paper's PSO loop (inertia, c1, c2, velocity limit, velocity mirroring,
+// asynchronous update; pso.hpp) with mechanisms against the premature convergence the paper
+// names in its section 5.5. Each mechanism is one parameter, so an ablation switches it off; with
+// every mechanism off (swarms 1, topology global, inertia damped, opposition off, restart_after
+// 0, local_search_every 0) it moves the swarm like `pso` does, though it draws its random numbers
+// in its own order (the same seed does not give the same numbers as `spso`).
+//
+//   topology            global | ring | von-neumann: the social attractor of a particle is the
+//                       best personal best among its neighbours (a ring of radius 1, or the 4
+//                       neighbours on a wrapped grid) instead of the swarm's best.
+//   swarms              multi-swarm: the particles form this many sub-swarms (particle i in
+//                       swarm i mod swarms; at most one swarm per particle), each following its
+//                       own best, until the fraction
+//                       merge_at of the run's length; then all follow the global best. With a
+//                       ring or von Neumann topology the neighbourhood stays within the sub-swarm's
+//                       index order and this only sets when the global best takes over. 1 = off.
+//   inertia             damped (w times w_damping every iteration, the paper) | linear (from w to
+//                       w_end over the run's length).
+//   opposition          opposition-based initialisation (Rahnamayan et al. 2008): the initial
+//                       population and its opposite (lower + upper - x) are evaluated and the best
+//                       half kept; the extra evaluations count in the budget.
+//   restart_after       re-diversification on stagnation: after this many iterations in which the
+//                       global best improved by less than restart_tolerance (relative), every
+//                       particle but the one holding the global best is drawn afresh from the run's
+//                       initial distribution, velocities are zeroed and the inertia schedule starts
+//                       again. The global best is kept: as a particle of the new swarm
+//                       (restart_keeps_best, the default), or only in an archive, so that the
+//                       fresh swarm is not drawn back into the old basin (the archive's best is
+//                       the run's answer if nothing better is found). 0 = off.
+//   local_search_every  every this many iterations, a (1+1)-ES with the 1/5th success rule spends
+//                       local_search_evaluations evaluations on the global best (step
+//                       local_search_step x each genotype range to start with, kept between
+//                       calls, reset on restart). Its evaluations count in the budget. 0 = off.
+//
+// The defaults (swarms 8 merged at half the run, opposition on, the rest off) are the ones the
+// experiments in docs/algorithms.md ("spso-plus") chose on christmas-ref; the other mechanisms
+// are there for ablations and other problems.
+//
+// Solutions compare by the run's constraint rule (constraints.hpp), like every optimizer.
+
+#include "starling/optimizer.hpp"
+#include "starling/parameters.hpp"
+
+namespace starling::algorithms {
+
+class SpsoPlus {
+  public:
+    enum class Topology { global, ring, von_neumann };
+    enum class Inertia { damped, linear };
+    struct Settings {
+        std::size_t population = 500;
+        double inertia = 1.0;
+        double inertia_damping = 0.98;
+        double inertia_end = 0.4;  // the linear schedule's final inertia
+        double c1 = 1.5;
+        double c2 = 1.5;
+        double velocity_fraction = 0.5;
+        Topology topology = Topology::global;
+        std::size_t swarms = 8;  // independent sub-swarms until merge_at
+        double merge_at = 0.5;   // fraction of the run's length
+        Inertia inertia_schedule = Inertia::damped;
+        bool opposition = true;
+        std::size_t restart_after = 0;  // 0 = no restarts
+        double restart_tolerance = 1e-6;
+        bool restart_keeps_best = true;  // false: the fresh swarm does not see the old best
+        std::size_t local_search_every = 0;  // 0 = no local search
+        std::size_t local_search_evaluations = 0;
+        double local_search_step = 0.01;
+    };
+
+    explicit SpsoPlus(Settings settings);
+    explicit SpsoPlus(const ParameterSet& parameters);
+
+    // What one run did, for tests and ablations.
+    struct Report {
+        std::size_t restarts = 0;
+        std::uint64_t swarm_evaluations = 0;  // initial population (and its opposite), moves,
+                                              // restarts
+        std::uint64_t local_search_evaluations = 0;
+        std::uint64_t local_search_successes = 0;
+        Fitness global_best;  // the swarm's global best at the end
+    };
+
+    std::string name() const { return "spso-plus"; }
+    const Settings& settings() const { return settings_; }
+    void optimize(Run& run) const { (void)optimize_with_report(run); }
+    Report optimize_with_report(Run& run) const;
+
+    static std::vector<ParameterSpec> parameters();
+
+  private:
+    Settings settings_;
+};
+
+}  // namespace starling::algorithms
