@@ -12,20 +12,16 @@ namespace starling::algorithms {
 namespace {
 
 SpsoPlus::Topology parse_topology(const std::string& text) {
-    if (text == "ring")
-        return SpsoPlus::Topology::ring;
-    if (text == "von-neumann")
-        return SpsoPlus::Topology::von_neumann;
+    if (text == "ring") return SpsoPlus::Topology::ring;
+    if (text == "von-neumann") return SpsoPlus::Topology::von_neumann;
     return SpsoPlus::Topology::global;
 }
 
 // Did `now` improve on `reference` by more than the relative tolerance? Reaching a better tier
 // (infeasible to feasible) or a first finite value always counts.
 bool improved_enough(const Fitness& now, const Fitness& reference, double tolerance) {
-    if (!(now < reference))
-        return false;
-    if (now.tier != reference.tier || !reference.informative())
-        return true;
+    if (!(now < reference)) return false;
+    if (now.tier != reference.tier || !reference.informative()) return true;
     return reference.value - now.value > tolerance * std::max(1.0, std::abs(reference.value));
 }
 
@@ -81,12 +77,12 @@ SpsoPlus::SpsoPlus(Settings settings) : settings_(settings) {
     if (settings_.population < 2)
         throw Error("spso-plus: population must be at least 2 (got " +
                     std::to_string(settings_.population) + ")");
-    if (settings_.swarms < 1)
-        throw Error("spso-plus: swarms must be at least 1 (got 0)");
+    if (settings_.swarms < 1) throw Error("spso-plus: swarms must be at least 1 (got 0)");
     if (settings_.swarms > 1 && settings_.topology != Topology::global)
-        throw Error("spso-plus: swarms > 1 needs topology: global (each sub-swarm follows its "
-                    "own best); got swarms " +
-                    std::to_string(settings_.swarms) + " with a neighbourhood topology");
+        throw Error(
+            "spso-plus: swarms > 1 needs topology: global (each sub-swarm follows its "
+            "own best); got swarms " +
+            std::to_string(settings_.swarms) + " with a neighbourhood topology");
 }
 
 SpsoPlus::SpsoPlus(const ParameterSet& p)
@@ -147,8 +143,8 @@ SpsoPlus::Report SpsoPlus::optimize_with_report(Run& run) const {
         std::vector<Fitness> chosen_f(static_cast<std::size_t>(M), Run::worst());
         for (Eigen::Index i = 0; i < M; ++i) {
             const std::size_t k = order[std::size_t(i)];
-            chosen.col(i) = k < std::size_t(M) ? X.col(Eigen::Index(k))
-                                                : O.col(Eigen::Index(k) - M);
+            chosen.col(i) =
+                k < std::size_t(M) ? X.col(Eigen::Index(k)) : O.col(Eigen::Index(k) - M);
             chosen_f[std::size_t(i)] = all[k];
         }
         X = std::move(chosen);
@@ -221,8 +217,7 @@ SpsoPlus::Report SpsoPlus::optimize_with_report(Run& run) const {
         for (Eigen::Index d = 0; d < D; ++d) {
             const double r1 = rng.uniform();
             const double r2 = rng.uniform();
-            const double social =
-                global_topology ? (merged ? global[d] : S(d, i % K)) : P(d, n);
+            const double social = global_topology ? (merged ? global[d] : S(d, i % K)) : P(d, n);
             double v = w * V(d, i) + settings_.c1 * r1 * (P(d, i) - X(d, i)) +
                        settings_.c2 * r2 * (social - X(d, i));
             v = std::clamp(v, -vmax[d], vmax[d]);
@@ -244,14 +239,14 @@ SpsoPlus::Report SpsoPlus::optimize_with_report(Run& run) const {
             return;  // nothing to climb: every solution so far ties at +inf
         const double up = std::exp(1.0 / 3.0), down = std::exp(-1.0 / 12.0);
         for (std::size_t k = 0; k < settings_.local_search_evaluations; ++k) {
-            if (run.remaining_evaluations() == 0)
-                return;
+            if (run.remaining_evaluations() == 0) return;
             for (Eigen::Index d = 0; d < D; ++d)
-                candidate[d] = std::clamp(global[d] + step * range[d] * rng.normal(),
-                                          box.lower[d], box.upper[d]);
+                candidate[d] = std::clamp(global[d] + step * range[d] * rng.normal(), box.lower[d],
+                                          box.upper[d]);
             Fitness fc;
-            count(report.local_search_evaluations,
-                  [&] { fc = run.evaluate_one(std::span<const double>(candidate.data(), std::size_t(D))); });
+            count(report.local_search_evaluations, [&] {
+                fc = run.evaluate_one(std::span<const double>(candidate.data(), std::size_t(D)));
+            });
             if (fc < global_f) {
                 global = candidate;
                 global_f = fc;
@@ -291,8 +286,7 @@ SpsoPlus::Report SpsoPlus::optimize_with_report(Run& run) const {
             global_f = pf[std::size_t(owner)];
         } else {
             for (Eigen::Index i = 0; i < M; ++i)
-                if (i != owner)
-                    X.col(i) = fresh.col(i);
+                if (i != owner) X.col(i) = fresh.col(i);
             X.col(owner) = global;
             V.setZero();
             const Fitness kept = global_f;
@@ -350,10 +344,10 @@ SpsoPlus::Report SpsoPlus::optimize_with_report(Run& run) const {
             ++stagnant;
         }
         next_inertia();
-        if (!merged && segment_fraction() >= settings_.merge_at)
-            merged = true;
+        if (!merged && segment_fraction() >= settings_.merge_at) merged = true;
         if (settings_.restart_after > 0 && stagnant >= settings_.restart_after &&
-            run.remaining_evaluations() > std::uint64_t(settings_.restart_after) * std::uint64_t(M)) {
+            run.remaining_evaluations() >
+                std::uint64_t(settings_.restart_after) * std::uint64_t(M)) {
             restart();
             reference = global_f;
             stagnant = 0;

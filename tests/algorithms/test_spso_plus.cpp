@@ -198,8 +198,7 @@ TEST_CASE("spso-plus: sub-swarms, topologies and their errors", "[algorithms][sp
     }
 }
 
-TEST_CASE("spso-plus: the linear inertia schedule changes the search",
-          "[algorithms][spso-plus]") {
+TEST_CASE("spso-plus: the linear inertia schedule changes the search", "[algorithms][spso-plus]") {
     const AnyProblem problem = ShiftedSphere(5);
     SpsoPlus::Settings s = plain(20);
     const Outcome damped = run_spso_plus(s, problem, evaluations(4000), 4);

@@ -63,7 +63,7 @@ class SpsoPlus {
         bool opposition = true;
         std::size_t restart_after = 0;  // 0 = no restarts
         double restart_tolerance = 1e-6;
-        bool restart_keeps_best = true;  // false: the fresh swarm does not see the old best
+        bool restart_keeps_best = true;      // false: the fresh swarm does not see the old best
         std::size_t local_search_every = 0;  // 0 = no local search
         std::size_t local_search_evaluations = 0;
         double local_search_step = 0.01;
