@@ -31,12 +31,12 @@ std::vector<ParameterSpec> SpsoPlus::parameters() {
     return {
         integer_parameter("population", 500, 2, 1e7, "number of particles (the paper: 500)"),
         real_parameter("w", 1.0, 0.0, 10.0, "initial inertia weight"),
-        choice_parameter("inertia", "damped", {"damped", "linear"},
+        choice_parameter("inertia", "linear", {"damped", "linear"},
                          "inertia schedule: w times w_damping every iteration (the paper), or "
                          "linear from w to w_end over the run (restarted with the swarm)"),
         real_parameter("w_damping", 0.98, 0.0, 1.0,
                        "inertia = damped: inertia is multiplied by this every iteration"),
-        real_parameter("w_end", 0.4, 0.0, 10.0, "inertia = linear: the final inertia"),
+        real_parameter("w_end", 0.1, 0.0, 10.0, "inertia = linear: the final inertia"),
         real_parameter("c1", 1.5, 0.0, 10.0, "cognitive coefficient (pull to the personal best)"),
         real_parameter("c2", 1.5, 0.0, 10.0,
                        "social coefficient (pull to the neighbourhood's best)"),
@@ -46,13 +46,13 @@ std::vector<ParameterSpec> SpsoPlus::parameters() {
                          "whose best a particle follows: the swarm's, its ring neighbours' "
                          "(i-1, i+1), or its von Neumann neighbours' (i-1, i+1, i-c, i+c, "
                          "c = round(sqrt(population)))"),
-        integer_parameter("swarms", 8, 1, 1e6,
+        integer_parameter("swarms", 1, 1, 1e6,
                           "multi-swarm: independent sub-swarms (particle i in swarm i mod swarms) "
                           "each following its own best until merge_at; 1 = one swarm"),
-        real_parameter("merge_at", 0.5, 0.0, 1.0,
+        real_parameter("merge_at", 0.7, 0.0, 1.0,
                        "the fraction of the run's length after which every particle follows "
                        "the global best"),
-        boolean_parameter("opposition", true,
+        boolean_parameter("opposition", false,
                           "opposition-based initialisation: evaluate the initial population and "
                           "its opposite, keep the best half (the extra evaluations count)"),
         integer_parameter("restart_after", 0, 0, 1e9,

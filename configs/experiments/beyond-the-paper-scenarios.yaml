@@ -1,7 +1,8 @@
-# Beyond the paper (issue 17): spso-plus, an SPSO with sub-swarms and an opposition-based start
-# (docs/algorithms.md, "spso-plus"), against the faithful spso, at the paper's budget of 100,500
-# evaluations per run (500 particles: 500 to start + 200 x 500), the same spherical-chain
-# encoding and the same run settings (death penalty, uniform random paths).
+# Beyond the paper (issue 17): spso-plus (an SPSO with a linear inertia schedule, and sub-swarms,
+# restarts, opposition, topologies and a local search as switches; docs/algorithms.md) against
+# the faithful spso, at the paper's budget of 100,500 evaluations per run (500 particles: 500 to
+# start + 200 x 500), the same spherical-chain encoding and the same run settings (death penalty,
+# uniform random paths).
 # This file: the second target (beyond-the-paper.yaml has the first, christmas-ref);
 #   christmas-1..8 at n = 12 and n = 22, 10 runs: significantly better than spso (Wilcoxon,
 #   alpha 0.05) in >= 6 of the 16 cells and worse in none.

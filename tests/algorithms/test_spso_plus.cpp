@@ -23,6 +23,7 @@ SpsoPlus::Settings plain(std::size_t population) {
     s.population = population;
     s.swarms = 1;
     s.opposition = false;
+    s.inertia_schedule = SpsoPlus::Inertia::damped;
     return s;
 }
 

@@ -33,9 +33,10 @@
 //                       local_search_step x each genotype range to start with, kept between
 //                       calls, reset on restart). Its evaluations count in the budget. 0 = off.
 //
-// The defaults (swarms 8 merged at half the run, opposition on, the rest off) are the ones the
-// experiments in docs/algorithms.md ("spso-plus") chose on christmas-ref; the other mechanisms
-// are there for ablations and other problems.
+// The defaults (inertia linear from 1.0 to 0.1, every other mechanism off) are what the
+// experiments in docs/algorithms.md ("spso-plus") chose: better than or equal to spso on
+// christmas-ref and on every rebuilt scenario measured. swarms: 8 (merge_at 0.7) nearly removes
+// the eastern route on christmas-ref but loses on six of the sixteen rebuilt cells.
 //
 // Solutions compare by the run's constraint rule (constraints.hpp), like every optimizer.
 
@@ -52,15 +53,15 @@ class SpsoPlus {
         std::size_t population = 500;
         double inertia = 1.0;
         double inertia_damping = 0.98;
-        double inertia_end = 0.4;  // the linear schedule's final inertia
+        double inertia_end = 0.1;  // the linear schedule's final inertia
         double c1 = 1.5;
         double c2 = 1.5;
         double velocity_fraction = 0.5;
         Topology topology = Topology::global;
-        std::size_t swarms = 8;  // independent sub-swarms until merge_at
-        double merge_at = 0.5;   // fraction of the run's length
-        Inertia inertia_schedule = Inertia::damped;
-        bool opposition = true;
+        std::size_t swarms = 1;  // independent sub-swarms until merge_at
+        double merge_at = 0.7;   // fraction of the run's length
+        Inertia inertia_schedule = Inertia::linear;
+        bool opposition = false;
         std::size_t restart_after = 0;  // 0 = no restarts
         double restart_tolerance = 1e-6;
         bool restart_keeps_best = true;      // false: the fresh swarm does not see the old best

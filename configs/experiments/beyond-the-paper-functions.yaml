@@ -1,0 +1,41 @@
+# Beyond the paper (issue 17), third target: spso-plus is not significantly worse than the
+# faithful SPSO on the classic benchmark functions (the protocol of benchmark-functions.yaml:
+# shifted, D = 10 and 30, 10000 x D evaluations, errors below 1e-8 counted as 0, Wilcoxon at
+# alpha 0.05). Both in the spherical-chain encoding, 50 particles; spso with the constriction
+# coefficients benchmark-functions.yaml gives it, spso-plus with its own defaults (inertia linear
+# from 1.0 to 0.1 over the budget, 8 sub-swarms merged at 70 %).
+#   starling run configs/experiments/beyond-the-paper-functions.yaml --out results/beyond-functions
+#   starling stats results/beyond-functions
+name: beyond-the-paper-functions
+description: spso-plus against spso on shifted classic functions, D = 10 and 30, 51 runs
+seed: 2014
+runs: 51
+trace_every: 10
+termination: {evaluations: 100000}
+statistics: {reference: spso-chain, metric: error, zero_below: 1e-8}
+problems:
+  # D = 10: 100000 evaluations
+  - {name: sphere, label: sphere-10, dimension: 10, shift: random, shift_seed: 1, termination: &d10 {evaluations: 100000}}
+  - {name: ellipsoid, label: ellipsoid-10, dimension: 10, shift: random, shift_seed: 2, termination: *d10}
+  - {name: rosenbrock, label: rosenbrock-10, dimension: 10, shift: random, shift_seed: 3, termination: *d10}
+  - {name: rastrigin, label: rastrigin-10, dimension: 10, shift: random, shift_seed: 4, termination: *d10}
+  - {name: ackley, label: ackley-10, dimension: 10, shift: random, shift_seed: 5, termination: *d10}
+  - {name: griewank, label: griewank-10, dimension: 10, shift: random, shift_seed: 6, termination: *d10}
+  - {name: schwefel, label: schwefel-10, dimension: 10, shift: random, shift_seed: 7, termination: *d10}
+  - {name: levy, label: levy-10, dimension: 10, shift: random, shift_seed: 8, termination: *d10}
+  - {name: zakharov, label: zakharov-10, dimension: 10, shift: random, shift_seed: 9, termination: *d10}
+  - {name: styblinski-tang, label: styblinski-tang-10, dimension: 10, shift: random, shift_seed: 10, termination: *d10}
+  # D = 30: 300000 evaluations
+  - {name: sphere, label: sphere-30, dimension: 30, shift: random, shift_seed: 1, termination: &d30 {evaluations: 300000}}
+  - {name: ellipsoid, label: ellipsoid-30, dimension: 30, shift: random, shift_seed: 2, termination: *d30}
+  - {name: rosenbrock, label: rosenbrock-30, dimension: 30, shift: random, shift_seed: 3, termination: *d30}
+  - {name: rastrigin, label: rastrigin-30, dimension: 30, shift: random, shift_seed: 4, termination: *d30}
+  - {name: ackley, label: ackley-30, dimension: 30, shift: random, shift_seed: 5, termination: *d30}
+  - {name: griewank, label: griewank-30, dimension: 30, shift: random, shift_seed: 6, termination: *d30}
+  - {name: schwefel, label: schwefel-30, dimension: 30, shift: random, shift_seed: 7, termination: *d30}
+  - {name: levy, label: levy-30, dimension: 30, shift: random, shift_seed: 8, termination: *d30}
+  - {name: zakharov, label: zakharov-30, dimension: 30, shift: random, shift_seed: 9, termination: *d30}
+  - {name: styblinski-tang, label: styblinski-tang-30, dimension: 30, shift: random, shift_seed: 10, termination: *d30}
+algorithms:
+  - {name: spso, label: spso-chain, population: 50, encoding: spherical-chain, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  - {name: spso-plus, label: spso-plus-chain, population: 50, encoding: spherical-chain}
