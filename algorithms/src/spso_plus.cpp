@@ -46,7 +46,7 @@ std::vector<ParameterSpec> SpsoPlus::parameters() {
                          "whose best a particle follows: the swarm's, its ring neighbours' "
                          "(i-1, i+1), or its von Neumann neighbours' (i-1, i+1, i-c, i+c, "
                          "c = round(sqrt(population)))"),
-        integer_parameter("swarms", 1, 1, 1e6,
+        integer_parameter("swarms", 2, 1, 1e6,
                           "multi-swarm: independent sub-swarms (particle i in swarm i mod swarms) "
                           "each following its own best until merge_at; 1 = one swarm"),
         real_parameter("merge_at", 0.7, 0.0, 1.0,

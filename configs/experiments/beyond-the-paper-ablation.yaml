@@ -4,9 +4,10 @@
 # budget of 100,500 evaluations, Wilcoxon against spso-plus.
 #   starling run configs/experiments/beyond-the-paper-ablation.yaml --out results/beyond-ablation
 #   starling stats results/beyond-ablation
-# Rows: the defaults; the default mechanism (the linear inertia schedule) off, which is the
-# paper's PSO loop; the faithful spso; then each mechanism that is off by default switched on
-# (sub-swarms, 8 and 2; opposition; restarts; local search; von Neumann topology).
+# Rows: the defaults; each default mechanism off in turn (the 2 sub-swarms, the linear inertia
+# schedule) and both (the paper's PSO loop); the faithful spso; then each mechanism that is off
+# by default switched on (8 sub-swarms, opposition, restarts, local search, von Neumann topology
+# in one swarm).
 name: beyond-the-paper-ablation
 description: spso-plus with each mechanism switched in turn; christmas-ref, christmas-3, christmas-7
 seed: 2021
@@ -18,12 +19,13 @@ problems:
   - {name: uav-path, label: christmas-7-n12, scenario: ../scenarios/christmas-7.yaml, nodes: 12}
 algorithms:
   - {name: spso-plus, population: 500}
+  - {name: spso-plus, label: no-swarms, population: 500, swarms: 1}
   - {name: spso-plus, label: damped-inertia, population: 500, inertia: damped}
+  - {name: spso-plus, label: all-off, population: 500, swarms: 1, inertia: damped}
   - {name: spso, population: 500}
   - {name: spso-plus, label: plus-swarms-8, population: 500, swarms: 8, merge_at: 0.7}
-  - {name: spso-plus, label: plus-swarms-2, population: 500, swarms: 2, merge_at: 0.7}
   - {name: spso-plus, label: plus-opposition, population: 500, opposition: true}
   - {name: spso-plus, label: plus-restarts, population: 500, restart_after: 10, restart_tolerance: 1e-4, restart_keeps_best: false}
   - {name: spso-plus, label: plus-local-search, population: 500, local_search_every: 10, local_search_evaluations: 100}
-  - {name: spso-plus, label: plus-von-neumann, population: 500, topology: von-neumann}
+  - {name: spso-plus, label: plus-von-neumann, population: 500, swarms: 1, topology: von-neumann}
 statistics: {reference: spso-plus, alpha: 0.05}

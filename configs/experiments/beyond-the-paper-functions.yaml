@@ -3,7 +3,7 @@
 # shifted, D = 10 and 30, 10000 x D evaluations, errors below 1e-8 counted as 0, Wilcoxon at
 # alpha 0.05). Both in the spherical-chain encoding, 50 particles; spso with the constriction
 # coefficients benchmark-functions.yaml gives it, spso-plus with its own defaults (inertia linear
-# from 1.0 to 0.1 over the budget, 8 sub-swarms merged at 70 %).
+# from 1.0 to 0.1 over the budget, 2 sub-swarms merged at 70 %).
 #   starling run configs/experiments/beyond-the-paper-functions.yaml --out results/beyond-functions
 #   starling stats results/beyond-functions
 name: beyond-the-paper-functions

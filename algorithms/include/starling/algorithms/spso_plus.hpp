@@ -33,10 +33,11 @@
 //                       local_search_step x each genotype range to start with, kept between
 //                       calls, reset on restart). Its evaluations count in the budget. 0 = off.
 //
-// The defaults (inertia linear from 1.0 to 0.1, every other mechanism off) are what the
-// experiments in docs/algorithms.md ("spso-plus") chose: better than or equal to spso on
-// christmas-ref and on every rebuilt scenario measured. swarms: 8 (merge_at 0.7) nearly removes
-// the eastern route on christmas-ref but loses on six of the sixteen rebuilt cells.
+// The defaults (inertia linear from 1.0 to 0.1, 2 sub-swarms merged at 70 % of the run, every
+// other mechanism off) are what the experiments in docs/algorithms.md ("spso-plus") chose on
+// christmas-ref and the rebuilt scenarios. swarms: 8 nearly removes christmas-ref's eastern
+// route but loses on six of the sixteen rebuilt cells; swarms: 1 wins more cells but keeps the
+// eastern route in about a third of the runs.
 //
 // Solutions compare by the run's constraint rule (constraints.hpp), like every optimizer.
 
@@ -58,7 +59,7 @@ class SpsoPlus {
         double c2 = 1.5;
         double velocity_fraction = 0.5;
         Topology topology = Topology::global;
-        std::size_t swarms = 1;  // independent sub-swarms until merge_at
+        std::size_t swarms = 2;  // independent sub-swarms until merge_at
         double merge_at = 0.7;   // fraction of the run's length
         Inertia inertia_schedule = Inertia::linear;
         bool opposition = false;
