@@ -56,8 +56,8 @@ std::vector<ParameterSpec> SpsoPlus::parameters() {
                           "opposition-based initialisation: evaluate the initial population and "
                           "its opposite, keep the best half (the extra evaluations count)"),
         integer_parameter("restart_after", 0, 0, 1e9,
-                          "re-diversify every particle but the global best's after this many "
-                          "iterations without improvement (0 = never)"),
+                          "draw the swarm afresh (keeping the best: restart_keeps_best) after "
+                          "this many iterations without improvement (0 = never)"),
         real_parameter("restart_tolerance", 1e-6, 0.0, 1.0,
                        "a relative improvement of the global best below this counts as none"),
         boolean_parameter("restart_keeps_best", true,
