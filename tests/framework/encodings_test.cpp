@@ -148,6 +148,29 @@ TEST_CASE("spherical-chain on a benchmark box: free chains of 2-D or 3-D points"
                       Catch::Contains("not a multiple"));
 }
 
+TEST_CASE("spherical-chain free_step: a free chain with the full diagonal reaches far pairs",
+          "[encodings][spherical]") {
+    // Two 3-d points at opposite corners of [-5, 5]^3: the second step is the full diagonal.
+    const Bounds box = Bounds::uniform(6, -5, 5);
+    const std::vector<double> far{-5, -5, -5, 5, 5, 5};
+    const double diagonal = std::sqrt(300.0);
+    for (const double free_step : {0.5, 1.0}) {
+        INFO("free_step " << free_step);
+        SphericalChain chain(EncodingContext{box, std::nullopt}, {.free_step = free_step});
+        CHECK(chain.genotype_bounds().upper[0] == Approx(free_step * diagonal));
+        std::vector<double> g(6);
+        chain.encode(far, g);
+        const auto x = decode(chain, g);
+        double error = 0.0;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            error = std::max(error, std::abs(x[i] - far[i]));
+        if (free_step == 1.0)
+            CHECK(error < 1e-9);
+        else
+            CHECK(error > 1.0);  // the second step is cut to half the diagonal
+    }
+}
+
 TEST_CASE("spherical-chain encode inverts decode inside the box", "[encodings][spherical]") {
     const Bounds box(vec({-100, -100, 0, -100, -100, 0, -100, -100, 0}),
                      vec({100, 100, 50, 100, 100, 50, 100, 100, 50}));

@@ -20,6 +20,7 @@ SphericalChain::Options chain_options(const ParameterSet& p, const EncodingConte
     o.convention = wanted == "reference" ? SphericalChain::Convention::reference
                                          : SphericalChain::Convention::standard;
     o.step_factor = p.real("step_factor");
+    o.free_step = p.real("free_step");
     if (p.real("elevation_limit") > 0) o.elevation_limit = p.real("elevation_limit");
     if (p.real("azimuth_limit") > 0) o.azimuth_limit = p.real("azimuth_limit");
     return o;
@@ -48,6 +49,9 @@ void register_components(Registry& registry) {
                            "code: from +y), auto (the problem's choice, else standard)"),
           real_parameter("step_factor", 2.0, 1e-9, {},
                          "anchored chains: largest step = step_factor |goal - start| / points"),
+          real_parameter("free_step", 0.5, 1e-9, {},
+                         "free chains (no start and goal): largest step = free_step x the "
+                         "diagonal of the point box; 1 reaches every point pair"),
           real_parameter("elevation_limit", 0.0, 0.0, std::numbers::pi / 2,
                          "largest |elevation| in radians; 0: pi/4 anchored, pi/2 free"),
           real_parameter("azimuth_limit", 0.0, 0.0, 2 * std::numbers::pi,

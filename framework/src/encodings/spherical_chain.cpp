@@ -54,7 +54,7 @@ SphericalChain::SphericalChain(const EncodingContext& context, const Options& op
             hi = hi.cwiseMax(decision_.upper.segment(Eigen::Index(p * k_), K));
         }
         origin_ = (lo + hi) / 2.0;
-        max_step = 0.5 * (hi - lo).norm();
+        max_step = options.free_step * (hi - lo).norm();
         phi0_ = 0.0;
     }
     if (!(max_step > 0.0))

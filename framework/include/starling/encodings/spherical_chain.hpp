@@ -17,9 +17,12 @@
 // Search box. Anchored (the problem has a start and goal): r in [0, step_factor |goal-start| / N],
 // psi in [-elevation_limit, elevation_limit], phi in [phi0 - azimuth_limit, phi0 + azimuth_limit];
 // defaults step_factor 2, limits pi/4: the paper's box. Free (no anchor): origin = the centre of
-// the point box, r in [0, half the diagonal of the point box], psi in [-pi/2, pi/2], phi in
-// [-2 pi, 2 pi] (two turns, so that no direction lies on the edge of the box) unless limits are
-// given.
+// the point box, r in [0, free_step x the diagonal of the point box] (free_step 0.5 by default:
+// half the diagonal), psi in [-pi/2, pi/2], phi in [-2 pi, 2 pi] (two turns, so that no direction
+// lies on the edge of the box) unless limits are given. With half the diagonal, two consecutive
+// points farther apart than that cannot both be reached (the shifted 30-dimensional sphere of
+// benchmark-functions.yaml has such a pair: the chain ends at error 9.911); free_step 1 reaches
+// every decision vector in the box.
 //
 // Repair ("clamp-chain"): each coordinate is clamped to the problem's bounds as soon as it is
 // computed, and the next point is built from the clamped point. This is the public code's rule.
@@ -37,6 +40,7 @@ class SphericalChain {
         std::size_t point_dimension = 0;  // 0: the anchor's, else 3 (or 2 when D % 3 != 0)
         Convention convention = Convention::standard;
         double step_factor = 2.0;
+        double free_step = 0.5;  // free chains: largest step = free_step x the point box's diagonal
         std::optional<double> elevation_limit;  // radians
         std::optional<double> azimuth_limit;    // radians
     };
