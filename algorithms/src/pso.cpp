@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <vector>
 
 namespace starling::algorithms {
 
@@ -51,21 +52,33 @@ void Pso::optimize(Run& run) const {
     Fitness global_f = pf[std::size_t(g)];
     run.end_initialization();
 
-    // Moves particle i one step; returns nothing, X and V are updated in place.
+    // Moves particle i one step; X and V are updated in place. The particle's 2 D random numbers
+    // are drawn in one block, in the order the loop uses them (r1, r2 for coordinate 0, then
+    // coordinate 1, ...): the same numbers as drawing them one at a time, only cheaper.
+    std::vector<double> draws(std::size_t(2 * D));
+    const double c1 = settings_.c1, c2 = settings_.c2;
+    const double* lower = box.lower.data();
+    const double* upper = box.upper.data();
+    const double* limit = vmax.data();
     auto move = [&](Eigen::Index i, double w) {
+        rng.uniform(draws);
+        const double* r = draws.data();
+        double* x_i = X.col(i).data();
+        double* v_i = V.col(i).data();
+        const double* p_i = P.col(i).data();
+        const double* best = global.data();
         for (Eigen::Index d = 0; d < D; ++d) {
-            const double r1 = rng.uniform();
-            const double r2 = rng.uniform();
-            double v = w * V(d, i) + settings_.c1 * r1 * (P(d, i) - X(d, i)) +
-                       settings_.c2 * r2 * (global[d] - X(d, i));
-            v = std::clamp(v, -vmax[d], vmax[d]);
-            double x = X(d, i) + v;
-            if (x < box.lower[d] || x > box.upper[d]) {
+            const double r1 = r[2 * d], r2 = r[2 * d + 1];
+            const double xd = x_i[d];
+            double v = w * v_i[d] + c1 * r1 * (p_i[d] - xd) + c2 * r2 * (best[d] - xd);
+            v = std::clamp(v, -limit[d], limit[d]);
+            double x = xd + v;
+            if (x < lower[d] || x > upper[d]) {
                 v = -v;  // "velocity mirroring": it moves back next time
-                x = std::clamp(x, box.lower[d], box.upper[d]);
+                x = std::clamp(x, lower[d], upper[d]);
             }
-            V(d, i) = v;
-            X(d, i) = x;
+            v_i[d] = v;
+            x_i[d] = x;
         }
     };
 

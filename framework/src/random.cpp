@@ -1,9 +1,89 @@
 #include "starling/random.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace starling {
+
+namespace {
+// MT19937-64's parameters ([rand.predef]).
+constexpr std::size_t shift_m = 156;
+constexpr std::uint64_t matrix_a = 0xB5026F5AA96619E9ULL;
+constexpr std::uint64_t upper_mask = 0xFFFFFFFF80000000ULL;  // the high 33 bits
+constexpr std::uint64_t lower_mask = 0x7FFFFFFFULL;
+constexpr std::uint64_t init_multiplier = 6364136223846793005ULL;
+
+// The block loops are integer shifts, masks and exact conversions: every instruction set gives
+// the same bits, so they are compiled for several and the loader picks the machine's (GCC and
+// Clang function multi-versioning). Elsewhere they are compiled once, for the baseline.
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__) && !defined(__SANITIZE_ADDRESS__)
+#define STARLING_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#else
+#define STARLING_VECTOR_CLONES
+#endif
+
+inline std::uint64_t twist(std::uint64_t current, std::uint64_t next, std::uint64_t far) {
+    const std::uint64_t y = (current & upper_mask) | (next & lower_mask);
+    return far ^ (y >> 1) ^ ((0 - (y & 1)) & matrix_a);
+}
+}  // namespace
+
+Mt19937_64::Mt19937_64(std::uint64_t seed) {
+    state_[0] = seed;
+    for (std::size_t i = 1; i < state_size; ++i)
+        state_[i] = init_multiplier * (state_[i - 1] ^ (state_[i - 1] >> 62)) + i;
+}
+
+STARLING_VECTOR_CLONES void Mt19937_64::refill() {
+    constexpr std::size_t n = state_size, m = shift_m;
+    std::uint64_t* x = state_.data();
+    // Three loops with no dependence inside each, so each vectorises: [0, n - m) reads the old
+    // words at i + m; [n - m, n - 1) the new ones at i + m - n; the last wraps to word 0.
+    for (std::size_t i = 0; i < n - m; ++i)
+        x[i] = twist(x[i], x[i + 1], x[i + m]);
+    for (std::size_t i = n - m; i < n - 1; ++i)
+        x[i] = twist(x[i], x[i + 1], x[i + m - n]);
+    x[n - 1] = twist(x[n - 1], x[0], x[m - 1]);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint64_t z = x[i];
+        z ^= (z >> 29) & 0x5555555555555555ULL;
+        z ^= (z << 17) & 0x71D67FFFEDA60000ULL;
+        z ^= (z << 37) & 0xFFF7EEE000000000ULL;
+        z ^= z >> 43;
+        output_[i] = z;
+    }
+    next_ = 0;
+}
+
+void Mt19937_64::generate(std::span<std::uint64_t> out) {
+    std::size_t done = 0;
+    while (done < out.size()) {
+        if (next_ == state_size) refill();
+        const std::size_t take = std::min(out.size() - done, state_size - next_);
+        std::copy_n(output_.data() + next_, take, out.data() + done);
+        next_ += take;
+        done += take;
+    }
+}
+
+namespace {
+STARLING_VECTOR_CLONES void to_unit_block(const std::uint64_t* words, double* out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = Random::to_unit(words[i]);
+}
+}  // namespace
+
+void Random::uniform(std::span<double> out) {
+    // Words in blocks on the stack, converted in a loop that vectorises.
+    constexpr std::size_t block = 64;
+    std::uint64_t words[block];
+    for (std::size_t done = 0; done < out.size(); done += block) {
+        const std::size_t n = std::min(block, out.size() - done);
+        engine_.generate(std::span<std::uint64_t>(words, n));
+        to_unit_block(words, out.data() + done, n);
+    }
+}
 
 std::uint64_t Random::below(std::uint64_t n) {
     // Rejection from the largest multiple of n: exact and portable.

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 using namespace starling;
@@ -15,6 +16,42 @@ TEST_CASE("mt19937_64 stream is the standard's", "[random]") {
     for (int i = 0; i < 10000; ++i)
         v = r.next_u64();
     CHECK(v == 9981545732273789042ULL);
+}
+
+TEST_CASE("Mt19937_64 gives std::mt19937_64's words, one at a time and in blocks", "[random]") {
+    // Seeds of every kind (0, small, the standard's default, the top bit set) and enough words
+    // to cross many twists of the 312-word state; blocks of odd sizes straddle the twists.
+    for (const std::uint64_t seed : {0ULL, 1ULL, 5489ULL, 2021ULL, 0x9E3779B97F4A7C15ULL, ~0ULL}) {
+        std::mt19937_64 standard(seed);
+        Mt19937_64 ours(seed), blocks(seed);
+        std::vector<std::uint64_t> block;
+        std::size_t mismatches = 0;
+        for (std::size_t size : {1u, 311u, 312u, 313u, 7u, 1000u, 2500u, 3u}) {
+            block.resize(size);
+            blocks.generate(block);
+            for (std::size_t k = 0; k < size; ++k) {
+                const std::uint64_t word = standard();
+                mismatches += ours() != word;
+                mismatches += block[k] != word;
+            }
+        }
+        INFO("seed " << seed);
+        CHECK(mismatches == 0);
+    }
+}
+
+TEST_CASE("uniform(span) draws the same numbers as uniform() called that often", "[random]") {
+    Random one(77), bulk(77);
+    std::vector<double> block;
+    for (std::size_t size : {0u, 1u, 60u, 311u, 700u, 5u}) {
+        block.assign(size, -1.0);
+        bulk.uniform(block);
+        for (const double u : block)
+            REQUIRE(u == one.uniform());
+    }
+    // Interleaving stays in step.
+    CHECK(one.next_u64() == bulk.next_u64());
+    CHECK(one.normal() == bulk.normal());
 }
 
 TEST_CASE("uniform draws stay in their interval and are not constant", "[random]") {

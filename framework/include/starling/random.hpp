@@ -2,16 +2,43 @@
 // The one random source of a run. Every optimizer takes its randomness from the Random it is
 // given and never makes its own, so a run is a pure function of its seed.
 //
-// The engine is std::mt19937_64, whose output sequence the C++ standard fixes; the
-// distributions are written here (not std::uniform_real_distribution and friends, whose
-// algorithms differ between standard libraries), so the same seed gives the same numbers on
-// every platform and compiler.
+// The engine is MT19937-64, the generator std::mt19937_64 is (its output sequence is fixed by
+// the C++ standard, [rand.predef]; tests compare the two word for word). It is written here so
+// that a whole block of 312 outputs is twisted and tempered at once in loops the compiler
+// vectorises, and a draw is a load from that block: the same numbers as std::mt19937_64 at a
+// fraction of the cost (an SPSO run draws two per coordinate and particle). The distributions
+// are written here too (not std::uniform_real_distribution and friends, whose algorithms differ
+// between standard libraries), so the same seed gives the same numbers on every platform and
+// compiler.
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
-#include <random>
+#include <span>
 #include <string_view>
 
 namespace starling {
+
+// MT19937-64 (Matsumoto & Nishimura 2000; std::mt19937_64 seeded with one integer).
+class Mt19937_64 {
+  public:
+    static constexpr std::size_t state_size = 312;
+
+    explicit Mt19937_64(std::uint64_t seed);
+    std::uint64_t operator()() {
+        if (next_ == state_size) refill();
+        return output_[next_++];
+    }
+    // The next out.size() outputs, in order: the same as calling operator() that often.
+    void generate(std::span<std::uint64_t> out);
+
+  private:
+    void refill();  // twists the state and tempers the whole block into output_
+
+    std::array<std::uint64_t, state_size> state_;
+    std::array<std::uint64_t, state_size> output_;
+    std::size_t next_ = state_size;
+};
 
 class Random {
   public:
@@ -19,7 +46,9 @@ class Random {
 
     std::uint64_t next_u64() { return engine_(); }
     // Uniform in [0, 1), 53 random bits.
-    double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+    double uniform() { return to_unit(engine_()); }
+    // out.size() values of uniform(), in order: the same numbers as that many calls.
+    void uniform(std::span<double> out);
     // Uniform in [lo, hi).
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
     // Uniform in (0, 1]: safe to take the logarithm of.
@@ -33,8 +62,13 @@ class Random {
     double cauchy(double location, double scale);
     bool bernoulli(double p) { return uniform() < p; }
 
+    // The 53 high bits of a 64-bit word as a double in [0, 1).
+    static double to_unit(std::uint64_t word) {
+        return static_cast<double>(word >> 11) * 0x1.0p-53;
+    }
+
   private:
-    std::mt19937_64 engine_;
+    Mt19937_64 engine_;
 };
 
 // 64-bit FNV-1a of a string: a stable, platform-independent hash for names.

@@ -51,7 +51,7 @@ inline double distance_to_segment(double cx, double cy, double ax, double ay, do
 
 }  // namespace
 
-ReferenceCost::ReferenceCost(std::shared_ptr<const PathModel> model)
+ReferenceCost::ReferenceCost(std::shared_ptr<const PathModel> model, bool threat_index)
     : model_(std::move(model)), terrain_(model_->terrain.get()) {
     if (model_->mode != CostMode::reference)
         throw Error("ReferenceCost needs a model built for reference mode");
@@ -60,6 +60,15 @@ ReferenceCost::ReferenceCost(std::shared_ptr<const PathModel> model)
             {t.x, t.y, t.radius + model_->drone_size,
              t.radius + model_->drone_size + model_->danger_distance,
              (t.radius + model_->drone_size + model_->danger_distance) * (1.0 + 1e-12)});
+    {
+        std::vector<double> x, y, reach;
+        for (const ThreatBand& t : threats_) {
+            x.push_back(t.x);
+            y.push_back(t.y);
+            reach.push_back(t.reach);
+        }
+        if (threat_index) grid_ = detail::ThreatGrid(x, y, reach);
+    }
     start_altitude_ = *model_->altitude(model_->start[0], model_->start[1], model_->start[2]);
     goal_altitude_ = *model_->altitude(model_->goal[0], model_->goal[1], model_->goal[2]);
     altitude_middle_ = (model_->altitude_max + model_->altitude_min) / 2.0;
@@ -71,6 +80,7 @@ ReferenceCost::ReferenceCost(std::shared_ptr<const PathModel> model)
     sy_.resize(n - 1);
     sl_.resize(n - 1);
     box_.resize(n - 1);
+    ground_index_.resize(n - 2);
     previous_nonzero_.resize(n - 1);
     next_nonzero_.resize(n - 1);
 }
@@ -79,26 +89,44 @@ ReferenceCost::ThreatTally ReferenceCost::threat_cost(std::size_t points,
                                                       bool stop_at_collision) const {
     // MyCost.m's order: threats outside, segments inside.
     ThreatTally tally;
-    for (const ThreatBand& t : threats_) {
-        for (std::size_t s = 0; s + 1 < points; ++s) {
-            // The distance to the segment is at least the distance to its bounding box: a
-            // threat clearly farther than the outer band costs nothing.
-            const Box& b = box_[s];
-            const double gap = std::max(std::max(b.x_min - t.x, t.x - b.x_max),
-                                        std::max(b.y_min - t.y, t.y - b.y_max));
-            if (gap > t.reach) continue;
-            const double d =
-                distance_to_segment(t.x, t.y, px_[s], py_[s], px_[s + 1], py_[s + 1], sl_[s]);
-            if (d > t.outer) continue;
-            if (d < t.collision) {
-                ++tally.collisions;
-                tally.depth += t.collision - d;
-                if (stop_at_collision) return tally;
-            } else {
-                tally.band += t.outer - d;
-            }
+    // One threat and one segment; true when the evaluation may stop (a collision).
+    auto pair = [&](const ThreatBand& t, std::size_t s) {
+        // The distance to the segment is at least the distance to its bounding box: a threat
+        // clearly farther than the outer band costs nothing.
+        const Box& b = box_[s];
+        const double gap = std::max(std::max(b.x_min - t.x, t.x - b.x_max),
+                                    std::max(b.y_min - t.y, t.y - b.y_max));
+        if (gap > t.reach) return false;
+        const double d =
+            distance_to_segment(t.x, t.y, px_[s], py_[s], px_[s + 1], py_[s + 1], sl_[s]);
+        if (d > t.outer) return false;
+        if (d < t.collision) {
+            ++tally.collisions;
+            tally.depth += t.collision - d;
+            return stop_at_collision;
         }
+        tally.band += t.outer - d;
+        return false;
+    };
+    const std::size_t segments = points - 1;
+    if (grid_.empty()) {
+        for (const ThreatBand& t : threats_)
+            for (std::size_t s = 0; s < segments; ++s)
+                if (pair(t, s)) return tally;
+        return tally;
     }
+    // Many threats: only the pairs the grid finds near each other, in the same order.
+    detail::candidate_pairs(
+        grid_, segments,
+        [&](std::size_t s, double& x0, double& x1, double& y0, double& y1) {
+            x0 = box_[s].x_min;
+            x1 = box_[s].x_max;
+            y0 = box_[s].y_min;
+            y1 = box_[s].y_max;
+        },
+        grid_scratch_, pairs_);
+    for (const std::uint64_t p : pairs_)
+        if (pair(threats_[std::size_t(p / segments)], std::size_t(p % segments))) return tally;
     return tally;
 }
 
@@ -148,8 +176,7 @@ double ReferenceCost::smoothness_cost(std::size_t points) const {
     return cost;
 }
 
-bool ReferenceCost::load_path(std::span<const double> x, double& altitude_cost,
-                              double& below_ground) const {
+bool ReferenceCost::load_plane(std::span<const double> x) const {
     const std::size_t waypoints = model_->points();
     const std::size_t points = waypoints + 2;
     if (x.size() != 3 * waypoints) throw Error("uav-path: decision vector of the wrong size");
@@ -159,56 +186,77 @@ bool ReferenceCost::load_path(std::span<const double> x, double& altitude_cost,
 
     px_[0] = model_->start[0];
     py_[0] = model_->start[1];
-    pz_[0] = start_altitude_;
-    altitude_cost = 0.0;
-    below_ground = 0.0;
     for (std::size_t k = 0, i = 0; k < waypoints; ++k, i += 3) {
-        const double X = x[i], Y = x[i + 1], Z = x[i + 2];
+        const double X = x[i], Y = x[i + 1];
         // MATLAB's round (halves away from zero) lands on [1, columns] exactly for X in
         // [0.5, columns + 0.5); there it equals truncating X + 0.5, which is exact below 2^52
         // or rounds only across a power of two, where both give the same integer.
         // Off the grid the public code would fail to index H: the path is infeasible.
         if (!(X >= 0.5 && X < max_column + 0.5 && Y >= 0.5 && Y < max_row + 0.5)) return false;
         const auto column = std::size_t(X + 0.5), row = std::size_t(Y + 0.5);
-        const float ground = heights[(row - 1) * columns + column - 1];
+        ground_index_[k] = (row - 1) * columns + column - 1;
+        // The DEM is megabytes read at scattered places: ask for the line now, so that the
+        // threat cost, which needs no height, runs while it arrives.
+        __builtin_prefetch(heights + ground_index_[k]);
         px_[k + 1] = X;
         py_[k + 1] = Y;
-        pz_[k + 1] = double(float(Z) + ground);  // single precision, as MATLAB's double + single
-        altitude_cost += std::abs(Z - altitude_middle_);
-        if (Z < 0.0) below_ground -= Z;  // MyCost.m: J3 = inf
     }
     px_[points - 1] = model_->goal[0];
     py_[points - 1] = model_->goal[1];
-    pz_[points - 1] = goal_altitude_;
-    return true;
-}
-
-double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) const {
-    const std::size_t points = model_->points() + 2;
-    double altitude_cost = 0.0, below_ground = 0.0;
-    if (!load_path(x, altitude_cost, below_ground)) {
-        if (breakdown)
-            *breakdown = {
-                {infinity, infinity, infinity, infinity}, infinity, false, infinity, infinity};
-        return infinity;
-    }
-    const double finite_altitude = altitude_cost;
-    if (below_ground > 0.0) altitude_cost = infinity;
-
-    double length = 0.0;
     for (std::size_t s = 0; s + 1 < points; ++s) {
-        const double dx = px_[s + 1] - px_[s], dy = py_[s + 1] - py_[s], dz = pz_[s + 1] - pz_[s];
-        length += std::sqrt(dx * dx + dy * dy + dz * dz);
+        const double dx = px_[s + 1] - px_[s], dy = py_[s + 1] - py_[s];
         sx_[s] = dx;
         sy_[s] = dy;
         sl_[s] = std::sqrt(dx * dx + dy * dy);
         box_[s] = {std::min(px_[s], px_[s + 1]), std::max(px_[s], px_[s + 1]),
                    std::min(py_[s], py_[s + 1]), std::max(py_[s], py_[s + 1])};
     }
+    return true;
+}
 
+void ReferenceCost::load_heights(std::span<const double> x, double& altitude_cost,
+                                 double& below_ground) const {
+    const std::size_t waypoints = model_->points();
+    const float* heights = terrain_->data();
+    pz_[0] = start_altitude_;
+    altitude_cost = 0.0;
+    below_ground = 0.0;
+    for (std::size_t k = 0, i = 2; k < waypoints; ++k, i += 3) {
+        const double Z = x[i];
+        const float ground = heights[ground_index_[k]];
+        pz_[k + 1] = double(float(Z) + ground);  // single precision, as MATLAB's double + single
+        altitude_cost += std::abs(Z - altitude_middle_);
+        if (Z < 0.0) below_ground -= Z;  // MyCost.m: J3 = inf
+    }
+    pz_[waypoints + 1] = goal_altitude_;
+}
+
+double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) const {
+    const std::size_t points = model_->points() + 2;
+    if (!load_plane(x)) {
+        if (breakdown)
+            *breakdown = {
+                {infinity, infinity, infinity, infinity}, infinity, false, infinity, infinity};
+        return infinity;
+    }
+    // The terms are independent sums, so their order changes no value. The threat cost comes
+    // first: it needs no height, and a collision (+inf) ends an evaluation without the DEM.
     const ThreatTally tally = threat_cost(points, breakdown == nullptr);
     const double threats = tally.collisions ? infinity : tally.band;
-    if (!breakdown && (threats == infinity || altitude_cost == infinity)) return infinity;
+    if (!breakdown && threats == infinity) return infinity;
+
+    double altitude_cost = 0.0, below_ground = 0.0;
+    load_heights(x, altitude_cost, below_ground);
+    const double finite_altitude = altitude_cost;
+    if (below_ground > 0.0) altitude_cost = infinity;
+    if (!breakdown && altitude_cost == infinity) return infinity;
+
+    double length = 0.0;
+    for (std::size_t s = 0; s + 1 < points; ++s) {
+        const double dx = sx_[s], dy = sy_[s], dz = pz_[s + 1] - pz_[s];
+        length += std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
     const double smoothness = smoothness_cost(points);
     const auto& b = model_->weights;
     const double total = b[0] * length + b[1] * threats + b[2] * altitude_cost + b[3] * smoothness;

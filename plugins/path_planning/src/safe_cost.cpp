@@ -41,13 +41,22 @@ inline double distance_to_cylinder(double x, double y, double z, double cx, doub
 
 }  // namespace
 
-SafeCost::SafeCost(std::shared_ptr<const PathModel> model)
+SafeCost::SafeCost(std::shared_ptr<const PathModel> model, bool threat_index)
     : model_(std::move(model)), terrain_(model_->terrain.get()) {
     if (model_->mode != CostMode::safe) throw Error("SafeCost needs a model built for safe mode");
     const PathModel& m = *model_;
     for (const Threat& t : m.threats)
         threats_.push_back({t.x, t.y, t.radius, t.radius + m.drone_size,
                             t.radius + m.drone_size + m.danger_distance, t.top.value_or(infinity)});
+    {
+        std::vector<double> x, y, reach;
+        for (const ThreatZone& t : threats_) {
+            x.push_back(t.x);
+            y.push_back(t.y);
+            reach.push_back(t.outer * (1.0 + 1e-12));
+        }
+        if (threat_index) grid_ = detail::ThreatGrid(x, y, reach);
+    }
     start_altitude_ = *m.altitude(m.start[0], m.start[1], m.start[2]);
     goal_altitude_ = *m.altitude(m.goal[0], m.goal[1], m.goal[2]);
     sample_step_ = std::min(terrain_->spacing_x(), terrain_->spacing_y());
@@ -141,29 +150,47 @@ double SafeCost::ground_shortfall(std::size_t s) const {
 
 SafeCost::ThreatTally SafeCost::threat_cost(std::size_t points, bool stop_at_collision) const {
     ThreatTally tally;
-    for (const ThreatZone& t : threats_) {
-        for (std::size_t s = 0; s + 1 < points; ++s) {
-            const double ax = px_[s], ay = py_[s], bx = px_[s + 1], by = py_[s + 1];
-            const double gap = std::max(std::max(std::min(ax, bx) - t.x, t.x - std::max(ax, bx)),
-                                        std::max(std::min(ay, by) - t.y, t.y - std::max(ay, by)));
-            if (gap > t.outer * (1.0 + 1e-12)) continue;
-            double d;
-            if (std::max(pz_[s], pz_[s + 1]) <= t.top) {
-                d = horizontal_distance_to_segment(t.x, t.y, ax, ay, bx, by, sl_[s]);
-            } else {
-                const double a[3] = {ax, ay, pz_[s]}, b[3] = {bx, by, pz_[s + 1]};
-                d = t.radius + cylinder_clearance(a, b, t.x, t.y, t.radius, t.top);
-            }
-            if (d > t.outer) continue;
-            if (d <= t.collision) {
-                ++tally.collisions;
-                tally.depth += t.collision - d;
-                if (stop_at_collision) return tally;
-            } else {
-                tally.band += t.outer - d;
-            }
+    // One threat and one segment; true when the evaluation may stop (a collision).
+    auto pair = [&](const ThreatZone& t, std::size_t s) {
+        const double ax = px_[s], ay = py_[s], bx = px_[s + 1], by = py_[s + 1];
+        const double gap = std::max(std::max(std::min(ax, bx) - t.x, t.x - std::max(ax, bx)),
+                                    std::max(std::min(ay, by) - t.y, t.y - std::max(ay, by)));
+        if (gap > t.outer * (1.0 + 1e-12)) return false;
+        double d;
+        if (std::max(pz_[s], pz_[s + 1]) <= t.top) {
+            d = horizontal_distance_to_segment(t.x, t.y, ax, ay, bx, by, sl_[s]);
+        } else {
+            const double a[3] = {ax, ay, pz_[s]}, b[3] = {bx, by, pz_[s + 1]};
+            d = t.radius + cylinder_clearance(a, b, t.x, t.y, t.radius, t.top);
         }
+        if (d > t.outer) return false;
+        if (d <= t.collision) {
+            ++tally.collisions;
+            tally.depth += t.collision - d;
+            return stop_at_collision;
+        }
+        tally.band += t.outer - d;
+        return false;
+    };
+    const std::size_t segments = points - 1;
+    if (grid_.empty()) {
+        for (const ThreatZone& t : threats_)
+            for (std::size_t s = 0; s < segments; ++s)
+                if (pair(t, s)) return tally;
+        return tally;
     }
+    // Many threats: only the pairs the grid finds near each other, in the same order.
+    detail::candidate_pairs(
+        grid_, segments,
+        [&](std::size_t s, double& x0, double& x1, double& y0, double& y1) {
+            x0 = std::min(px_[s], px_[s + 1]);
+            x1 = std::max(px_[s], px_[s + 1]);
+            y0 = std::min(py_[s], py_[s + 1]);
+            y1 = std::max(py_[s], py_[s + 1]);
+        },
+        grid_scratch_, pairs_);
+    for (const std::uint64_t p : pairs_)
+        if (pair(threats_[std::size_t(p / segments)], std::size_t(p % segments))) return tally;
     return tally;
 }
 

@@ -6,13 +6,15 @@
 // rules for zero-length segments. docs/cost-model.md lists every detail.
 //
 // Speed: no allocation per evaluation (scratch is mutable, so one object serves one thread),
-// threats far from a segment are rejected by its bounding box, and the 45 degree tests are
+// threats far from a segment are rejected by its bounding box (with many threats, a uniform
+// grid finds the few near each segment: threat_grid.hpp), and the 45 degree tests are
 // made on cross and dot products; an angle is computed only when it is added to the cost (or
 // when the test is too close to call, so the decision is the public code's).
 
 #include "starling/constraints.hpp"
 #include "starling/path_planning/cost_breakdown.hpp"
 #include "starling/path_planning/path_model.hpp"
+#include "starling/path_planning/threat_grid.hpp"
 
 #include <memory>
 #include <span>
@@ -22,7 +24,9 @@ namespace starling::path_planning {
 
 class ReferenceCost {
   public:
-    explicit ReferenceCost(std::shared_ptr<const PathModel> model);
+    // threat_index: with many threats, look them up through a grid (threat_grid.hpp); false
+    // keeps the linear scan over every threat (the same answers, for tests and benchmarks).
+    explicit ReferenceCost(std::shared_ptr<const PathModel> model, bool threat_index = true);
 
     // x: the N decision points interleaved (x, y, height above ground), pixel units. Returns the
     // weighted cost, +inf when infeasible. Without a breakdown it stops at the first infinite
@@ -49,8 +53,11 @@ class ReferenceCost {
         std::size_t collisions = 0;
         double depth = 0.0;  // summed (R + D) - d over the colliding pairs
     };
-    // Fills the path points and segments; false when a waypoint is off the grid.
-    bool load_path(std::span<const double> x, double& altitude_cost, double& below_ground) const;
+    // Fills the path's x and y, its segments and each waypoint's DEM index; false when a
+    // waypoint is off the grid.
+    bool load_plane(std::span<const double> x) const;
+    // Fills the absolute altitudes (after load_plane) and the altitude terms.
+    void load_heights(std::span<const double> x, double& altitude_cost, double& below_ground) const;
     ThreatTally threat_cost(std::size_t points, bool stop_at_collision) const;
     double smoothness_cost(std::size_t points) const;
 
@@ -65,6 +72,10 @@ class ReferenceCost {
     // Per segment: horizontal components and length; nearest non-zero segment before/after.
     mutable std::vector<double> sx_, sy_, sl_;
     mutable std::vector<Box> box_;
+    mutable std::vector<std::size_t> ground_index_;  // per waypoint, into the DEM
+    detail::ThreatGrid grid_;                        // empty with few threats
+    mutable std::vector<std::uint32_t> grid_scratch_;
+    mutable std::vector<std::uint64_t> pairs_;
     mutable std::vector<int> previous_nonzero_, next_nonzero_;
 };
 

@@ -14,6 +14,7 @@
 #include "starling/constraints.hpp"
 #include "starling/path_planning/cost_breakdown.hpp"
 #include "starling/path_planning/path_model.hpp"
+#include "starling/path_planning/threat_grid.hpp"
 
 #include <memory>
 #include <span>
@@ -23,7 +24,9 @@ namespace starling::path_planning {
 
 class SafeCost {
   public:
-    explicit SafeCost(std::shared_ptr<const PathModel> model);
+    // threat_index: with many threats, look them up through a grid (threat_grid.hpp); false
+    // keeps the linear scan over every threat (the same answers, for tests and benchmarks).
+    explicit SafeCost(std::shared_ptr<const PathModel> model, bool threat_index = true);
 
     // x: the N decision points interleaved (x, y, height above ground), metres.
     double evaluate(std::span<const double> x, CostBreakdown* breakdown = nullptr) const;
@@ -67,6 +70,9 @@ class SafeCost {
     double sample_step_ = 1.0;
     mutable std::vector<double> px_, py_, pz_, agl_;
     mutable std::vector<double> sx_, sy_, sl_;
+    detail::ThreatGrid grid_;  // empty with few threats (threat_grid.hpp)
+    mutable std::vector<std::uint32_t> grid_scratch_;
+    mutable std::vector<std::uint64_t> pairs_;
 };
 
 }  // namespace starling::path_planning

@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# One full SPSO run on christmas-ref at the paper's settings (500 particles x 200 iterations,
+# the public code's asynchronous update), this build against 0.1.0 (commit 4db663e), side by
+# side in one go: docs/performance.md.
+#
+#   bash tools/bench-vs-0.1.0.sh [REPETITIONS] [RUNS]
+#
+# Each repetition times both programs, in alternating order, on two experiments: 1 run and
+# 1 + RUNS runs (one thread). Their CPU-time difference over RUNS is the cost of one run without
+# the start-up (loading the DEM), on a shared machine where wall time is noise. Prints the
+# medians and their ratio. The 0.1.0 tree is built once, in ../old-0.1.0 (a git worktree of
+# this repository, release preset); STARLING_OLD overrides where it lives.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+repetitions=${1:-5}
+runs=${2:-10}
+old_tree=${STARLING_OLD:-$here/../old-0.1.0}
+new_bin=$here/build/release/bin/starling
+old_bin=$old_tree/build/release/bin/starling
+scenario=$here/configs/scenarios/christmas-ref.yaml
+shared_dem=$here/../shared/data/ChrismasTerrain.tif
+
+if [[ ! -f $shared_dem ]]; then
+    echo "bench-vs-0.1.0: $shared_dem is missing (christmas-ref needs the shared DEM)" >&2
+    exit 2
+fi
+if [[ ! -x $new_bin ]]; then
+    echo "bench-vs-0.1.0: build this tree first: cmake --preset release && cmake --build --preset release" >&2
+    exit 2
+fi
+if [[ ! -x $old_bin ]]; then
+    if [[ ! -d $old_tree ]]; then
+        git -C "$here" worktree add "$old_tree" 4db663e
+    fi
+    (cd "$old_tree" && cmake --preset release >/dev/null && cmake --build --preset release --target starling)
+fi
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+experiment() {  # name runs
+    cat >"$work/$1.yaml" <<YAML
+name: $1
+description: spso on christmas-ref, 500 x 200, the public code's update
+seed: 2021
+runs: $2
+termination: {iterations: 200}
+problems:
+  - {name: uav-path, label: christmas-ref, scenario: $scenario}
+algorithms:
+  - {name: spso, population: 500, update: asynchronous}
+YAML
+}
+experiment one 1
+experiment many $((runs + 1))
+
+cpu_seconds() {  # binary experiment -> user + system CPU seconds of the whole process
+    local out=$work/out-$RANDOM
+    /usr/bin/python3 -c 'import resource, subprocess, sys
+subprocess.run(sys.argv[1:], check=True, stdout=subprocess.DEVNULL)
+r = resource.getrusage(resource.RUSAGE_CHILDREN)
+print(r.ru_utime + r.ru_stime)' "$1" run "$work/$2.yaml" --out "$out" -j 1 -q
+    rm -rf "$out"
+}
+
+declare -a new_runs old_runs
+for ((r = 0; r < repetitions; ++r)); do
+    for who in $( ((r % 2)) && echo "old new" || echo "new old"); do
+        bin=$new_bin
+        [[ $who == old ]] && bin=$old_bin
+        one=$(cpu_seconds "$bin" one)
+        many=$(cpu_seconds "$bin" many)
+        per_run=$(awk -v a="$one" -v b="$many" -v n="$runs" 'BEGIN {printf "%.5f", (b - a) / n}')
+        if [[ $who == new ]]; then new_runs+=("$per_run"); else old_runs+=("$per_run"); fi
+    done
+    echo "repetition $((r + 1)): this build ${new_runs[-1]} s, 0.1.0 ${old_runs[-1]} s CPU per run" >&2
+done
+median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+new_median=$(median "${new_runs[@]}")
+old_median=$(median "${old_runs[@]}")
+echo "one SPSO run, christmas-ref, 500 x 200 (CPU seconds, median of $repetitions):"
+echo "  0.1.0 (4db663e)  $old_median"
+echo "  this build       $new_median"
+awk -v o="$old_median" -v n="$new_median" 'BEGIN {printf "  speed-up         %.2fx\n", o / n}'
