@@ -19,10 +19,10 @@ namespace {
 
 // synthetic-1 for a mode, with `count` extra threats of random size (a third with a top, in
 // safe mode), some placed on the straight start-goal line so that paths meet them.
-std::shared_ptr<const PathModel> crowded_model(CostMode mode, std::size_t count,
+std::shared_ptr<const PathModel> crowded_model(CostMode mode, std::size_t count, std::size_t nodes,
                                                std::uint64_t seed) {
     const auto base = build_path_model(
-        load_scenario(testing::source_path("configs/scenarios/synthetic-1.yaml")), mode);
+        load_scenario(testing::source_path("configs/scenarios/synthetic-1.yaml")), mode, nodes);
     auto m = std::make_shared<PathModel>(*base);
     m->drone_size *= 0.01;  // a small drone among many small threats
     Random random(seed);
@@ -57,12 +57,12 @@ std::vector<double> random_path(const PathModel& m, Random& random) {
         const double cx = m.start[0] + along * (m.goal[0] - m.start[0]);
         const double cy = m.start[1] + along * (m.goal[1] - m.start[1]);
         const double spread = 0.08 * (m.x_max - m.x_min);
-        x[3 * k] = std::clamp(anywhere ? random.uniform(m.x_min, m.x_max)
-                                       : cx + random.uniform(-spread, spread),
-                              m.x_min, m.x_max);
-        x[3 * k + 1] = std::clamp(anywhere ? random.uniform(m.y_min, m.y_max)
-                                           : cy + random.uniform(-spread, spread),
-                                  m.y_min, m.y_max);
+        x[3 * k] = std::clamp(
+            anywhere ? random.uniform(m.x_min, m.x_max) : cx + random.uniform(-spread, spread),
+            m.x_min, m.x_max);
+        x[3 * k + 1] = std::clamp(
+            anywhere ? random.uniform(m.y_min, m.y_max) : cy + random.uniform(-spread, spread),
+            m.y_min, m.y_max);
         x[3 * k + 2] = random.uniform(m.altitude_min - 20.0, m.altitude_max + 20.0);
     }
     return x;
@@ -74,8 +74,10 @@ bool same_bits(double a, double b) {
 
 template <class Cost>
 void compare_grid_with_linear_scan(CostMode mode) {
-    for (const std::size_t count : {30u, 300u, 2000u}) {
-        const auto model = crowded_model(mode, count, 7 + count);
+    // 12 nodes: the grid's segment masks; 80 (more than 64 segments): its sorted pairs.
+    for (const auto& [count, nodes] : std::vector<std::pair<std::size_t, std::size_t>>{
+             {30, 12}, {300, 12}, {2000, 12}, {300, 80}}) {
+        const auto model = crowded_model(mode, count, nodes, 7 + count);
         const Cost indexed(model, true), linear(model, false);
         Random random(count);
         std::size_t mismatches = 0, collisions = 0, in_band = 0, feasible = 0;
@@ -83,25 +85,25 @@ void compare_grid_with_linear_scan(CostMode mode) {
             const std::vector<double> x = random_path(*model, random);
             CostBreakdown a, b;
             const double fa = indexed.evaluate(x, &a), fb = linear.evaluate(x, &b);
-            const bool same = same_bits(fa, fb) && same_bits(a.total, b.total) &&
-                              same_bits(a.violation, b.violation) &&
-                              same_bits(a.relaxed_total, b.relaxed_total) &&
-                              a.feasible == b.feasible &&
-                              std::equal(a.terms.begin(), a.terms.end(), b.terms.begin(),
-                                         same_bits) &&
-                              same_bits(indexed.evaluate(x), linear.evaluate(x));
+            const bool same =
+                same_bits(fa, fb) && same_bits(a.total, b.total) &&
+                same_bits(a.violation, b.violation) &&
+                same_bits(a.relaxed_total, b.relaxed_total) && a.feasible == b.feasible &&
+                std::equal(a.terms.begin(), a.terms.end(), b.terms.begin(), same_bits) &&
+                same_bits(indexed.evaluate(x), linear.evaluate(x));
             mismatches += !same;
             collisions += b.terms[1] == std::numeric_limits<double>::infinity();
             in_band += b.terms[1] > 0.0 && b.terms[1] < std::numeric_limits<double>::infinity();
             feasible += b.feasible;
         }
-        INFO(to_string(mode) << " mode, " << count << " threats: " << collisions
-                             << " paths collide, " << in_band << " in a danger band, " << feasible
-                             << " feasible");
+        INFO(to_string(mode) << " mode, " << count << " threats, " << nodes
+                             << " nodes: " << collisions << " paths collide, " << in_band
+                             << " in a danger band, " << feasible << " feasible");
         CHECK(mismatches == 0);
-        // The comparison means something only if the paths meet the threats both ways.
+        // The comparison means something only if the paths meet the threats both ways (long
+        // paths all collide somewhere; their relaxed totals still sum every band pair).
         CHECK(collisions > 0);
-        CHECK(in_band > 0);
+        if (nodes == 12) CHECK(in_band > 0);
     }
 }
 

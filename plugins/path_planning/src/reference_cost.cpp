@@ -116,17 +116,15 @@ ReferenceCost::ThreatTally ReferenceCost::threat_cost(std::size_t points,
         return tally;
     }
     // Many threats: only the pairs the grid finds near each other, in the same order.
-    detail::candidate_pairs(
-        grid_, segments,
+    grid_.for_each_pair(
+        segments,
         [&](std::size_t s, double& x0, double& x1, double& y0, double& y1) {
             x0 = box_[s].x_min;
             x1 = box_[s].x_max;
             y0 = box_[s].y_min;
             y1 = box_[s].y_max;
         },
-        grid_scratch_, pairs_);
-    for (const std::uint64_t p : pairs_)
-        if (pair(threats_[std::size_t(p / segments)], std::size_t(p % segments))) return tally;
+        [&](std::size_t t, std::size_t s) { return pair(threats_[t], s); });
     return tally;
 }
 

@@ -180,17 +180,15 @@ SafeCost::ThreatTally SafeCost::threat_cost(std::size_t points, bool stop_at_col
         return tally;
     }
     // Many threats: only the pairs the grid finds near each other, in the same order.
-    detail::candidate_pairs(
-        grid_, segments,
+    grid_.for_each_pair(
+        segments,
         [&](std::size_t s, double& x0, double& x1, double& y0, double& y1) {
             x0 = std::min(px_[s], px_[s + 1]);
             x1 = std::max(px_[s], px_[s + 1]);
             y0 = std::min(py_[s], py_[s + 1]);
             y1 = std::max(py_[s], py_[s + 1]);
         },
-        grid_scratch_, pairs_);
-    for (const std::uint64_t p : pairs_)
-        if (pair(threats_[std::size_t(p / segments)], std::size_t(p % segments))) return tally;
+        [&](std::size_t t, std::size_t s) { return pair(threats_[t], s); });
     return tally;
 }
 

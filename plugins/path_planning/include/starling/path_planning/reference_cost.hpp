@@ -74,8 +74,6 @@ class ReferenceCost {
     mutable std::vector<Box> box_;
     mutable std::vector<std::size_t> ground_index_;  // per waypoint, into the DEM
     detail::ThreatGrid grid_;                        // empty with few threats
-    mutable std::vector<std::uint32_t> grid_scratch_;
-    mutable std::vector<std::uint64_t> pairs_;
     mutable std::vector<int> previous_nonzero_, next_nonzero_;
 };
 

@@ -71,8 +71,6 @@ class SafeCost {
     mutable std::vector<double> px_, py_, pz_, agl_;
     mutable std::vector<double> sx_, sy_, sl_;
     detail::ThreatGrid grid_;  // empty with few threats (threat_grid.hpp)
-    mutable std::vector<std::uint32_t> grid_scratch_;
-    mutable std::vector<std::uint64_t> pairs_;
 };
 
 }  // namespace starling::path_planning
