@@ -233,6 +233,8 @@ double SafeCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) c
     agl_[0] = m.start[2];
     double altitude_cost = 0.0;  // eq. 3 summed, whether or not in the band
     double out_of_band = 0.0;    // metres outside [max(h_min, clearance), h_max], summed
+    // The height band needs no ground: checked first, with the waypoints' pixels prefetched,
+    // so a path outside the band ends before the DEM is read.
     for (std::size_t k = 0, i = 0; k < waypoints; ++k, i += 3) {
         const double X = x[i], Y = x[i + 1], h = x[i + 2];
         if (!terrain_->inside_map(X, Y) || !std::isfinite(h)) {
@@ -241,19 +243,23 @@ double SafeCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) c
                     {infinity, infinity, infinity, infinity}, infinity, false, infinity, infinity};
             return infinity;
         }
+        terrain_->prefetch(X, Y);
+        // Eq. 3: inside the band costs the distance to its middle; outside is infeasible.
+        altitude_cost += std::abs(h - middle);
+        out_of_band += h < lowest ? lowest - h : (h > m.altitude_max ? h - m.altitude_max : 0.0);
+    }
+    if (!breakdown && out_of_band > 0.0) return infinity;
+    for (std::size_t k = 0, i = 0; k < waypoints; ++k, i += 3) {
+        const double X = x[i], Y = x[i + 1], h = x[i + 2];
         px_[k + 1] = X;
         py_[k + 1] = Y;
         pz_[k + 1] = h + terrain_->height_at(X, Y);
         agl_[k + 1] = h;
-        // Eq. 3: inside the band costs the distance to its middle; outside is infeasible.
-        altitude_cost += std::abs(h - middle);
-        out_of_band += h < lowest ? lowest - h : (h > m.altitude_max ? h - m.altitude_max : 0.0);
     }
     px_[points - 1] = m.goal[0];
     py_[points - 1] = m.goal[1];
     pz_[points - 1] = goal_altitude_;
     agl_[points - 1] = m.goal[2];
-    if (!breakdown && out_of_band > 0.0) return infinity;
 
     double length = 0.0;
     for (std::size_t s = 0; s + 1 < points; ++s) {

@@ -99,6 +99,19 @@ class Terrain {
             double(p[columns_]) + tx * (double(p[columns_ + 1]) - double(p[columns_]));
         return top + ty * (bottom - top);
     }
+    // Asks the memory system for the pixels height_at(x, y) will read (a hint: no effect on
+    // any value). Evaluations read a DEM of megabytes at scattered places.
+    void prefetch(double x, double y) const {
+        double fx = x * inverse_spacing_x_;
+        double fy = double(rows_ - 1) - y * inverse_spacing_y_;
+        fx = fx < 0.0 ? 0.0 : (fx > last_column_ ? last_column_ : fx);
+        fy = fy < 0.0 ? 0.0 : (fy > last_row_ ? last_row_ : fy);
+        const std::size_t c = std::min(std::size_t(fx), columns_ - 2);
+        const std::size_t r = std::min(std::size_t(fy), rows_ - 2);
+        const float* p = heights_.get() + r * columns_ + c;
+        __builtin_prefetch(p);
+        __builtin_prefetch(p + columns_);
+    }
     bool inside_map(double x, double y) const {
         return x >= 0.0 && x <= width() && y >= 0.0 && y <= depth();
     }
