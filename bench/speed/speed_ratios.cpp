@@ -47,7 +47,7 @@ bool have_shared_dem() {
 }
 
 const Registry& registry() {
-    static const Registry r = [] {
+    static const Registry built = [] {
         Registry r;
         encodings::register_components(r);
         algorithms::register_components(r);
@@ -56,7 +56,7 @@ const Registry& registry() {
 #endif
         return r;
     }();
-    return r;
+    return built;
 }
 
 // synthetic-1's terrain and endpoints with `count` threats of radius 20 m, placed from a fixed
