@@ -6,9 +6,14 @@
 
 #include "starling/error.hpp"
 #include "starling/path_planning/terrain.hpp"
+#include "starling/random.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <utility>
+#include <vector>
 
 using namespace starling;
 using namespace starling::path_planning;
@@ -208,4 +213,34 @@ TEST_CASE("flat terrain, optionally placed on Earth", "[path_planning][terrain]"
     CHECK(srs.GetProjParm(SRS_PP_LATITUDE_OF_ORIGIN) == Approx(-33.87643));
     o.origin = GeographicPoint{95.0, 0.0};
     CHECK_THROWS_AS(flat_terrain(o), Error);
+}
+
+TEST_CASE("each block maximum is the highest corner of the block's cells",
+          "[path_planning][terrain]") {
+    // Grid sizes on, just past and short of block boundaries (8 and 64 pixels), brute force.
+    std::uint64_t seed = 1;
+    for (const auto& [columns, rows] : std::vector<std::pair<std::size_t, std::size_t>>{
+             {2, 2}, {9, 9}, {10, 17}, {65, 66}, {130, 57}, {200, 129}}) {
+        starling::Random random(seed++);
+        std::vector<float> heights(columns * rows);
+        for (float& h : heights)
+            h = float(random.uniform(-50.0, 500.0));
+        const Terrain t(columns, rows, heights, 5.0, 5.0, true, Georeference{}, TerrainOrigin{});
+        std::size_t wrong = 0;
+        for (std::size_t level = 0; level < Terrain::block_levels; ++level) {
+            const std::size_t b = Terrain::block_pixels(level);
+            REQUIRE(t.block_columns(level) == (columns - 2) / b + 1);
+            REQUIRE(t.block_rows(level) == (rows - 2) / b + 1);
+            for (std::size_t br = 0; br < t.block_rows(level); ++br)
+                for (std::size_t bc = 0; bc < t.block_columns(level); ++bc) {
+                    float highest = -std::numeric_limits<float>::infinity();
+                    for (std::size_t r = br * b; r <= std::min(br * b + b, rows - 1); ++r)
+                        for (std::size_t c = bc * b; c <= std::min(bc * b + b, columns - 1); ++c)
+                            highest = std::max(highest, heights[r * columns + c]);
+                    wrong += t.block(level, bc, br) != highest;
+                }
+        }
+        INFO(columns << " x " << rows);
+        CHECK(wrong == 0);
+    }
 }

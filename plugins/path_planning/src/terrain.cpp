@@ -43,25 +43,34 @@ void Terrain::Free::operator()(float* p) const {
 }
 
 void Terrain::build_block_maxima(const std::vector<float>& heights) {
+    // Block (bc, br) of b x b cells holds the highest pixel of columns [b bc, b bc + b] and rows
+    // [b br, b br + b] (clipped to the grid): the corners of its cells. A maximum is separable:
+    // per row over each block's columns, then per block over its rows.
+    std::vector<float> row_maxima;
     for (std::size_t level = 0; level < block_levels; ++level) {
         BlockLevel& b = blocks_[level];
         b.pixels = block_pixels(level);
         b.columns = (columns_ - 2) / b.pixels + 1;  // blocks of the cells' lower-left pixels
         b.rows = (rows_ - 2) / b.pixels + 1;
-        b.maxima.assign(b.columns * b.rows, -std::numeric_limits<float>::infinity());
-        for (std::size_t r = 0; r < rows_; ++r)
-            for (std::size_t c = 0; c < columns_; ++c) {
-                const float h = heights[r * columns_ + c];
-                // Pixel (c, r) is a corner of cells of the block it starts and, when it lies on
-                // a block boundary, of the block before.
-                for (std::size_t br = r == 0 ? 0 : (r - 1) / b.pixels;
-                     br <= std::min(r / b.pixels, b.rows - 1); ++br)
-                    for (std::size_t bc = c == 0 ? 0 : (c - 1) / b.pixels;
-                         bc <= std::min(c / b.pixels, b.columns - 1); ++bc) {
-                        float& m = b.maxima[br * b.columns + bc];
-                        m = std::max(m, h);
-                    }
+        row_maxima.assign(rows_ * b.columns, -std::numeric_limits<float>::infinity());
+        for (std::size_t r = 0; r < rows_; ++r) {
+            const float* line = heights.data() + r * columns_;
+            for (std::size_t bc = 0; bc < b.columns; ++bc) {
+                const std::size_t last = std::min(bc * b.pixels + b.pixels, columns_ - 1);
+                float m = -std::numeric_limits<float>::infinity();
+                for (std::size_t c = bc * b.pixels; c <= last; ++c)
+                    m = std::max(m, line[c]);
+                row_maxima[r * b.columns + bc] = m;
             }
+        }
+        b.maxima.assign(b.columns * b.rows, -std::numeric_limits<float>::infinity());
+        for (std::size_t br = 0; br < b.rows; ++br) {
+            const std::size_t last = std::min(br * b.pixels + b.pixels, rows_ - 1);
+            float* out = b.maxima.data() + br * b.columns;
+            for (std::size_t r = br * b.pixels; r <= last; ++r)
+                for (std::size_t bc = 0; bc < b.columns; ++bc)
+                    out[bc] = std::max(out[bc], row_maxima[r * b.columns + bc]);
+        }
     }
 }
 

@@ -66,6 +66,13 @@ class Terrain {
     // in it is at most that value.
     static constexpr std::size_t block_levels = 2;
     static constexpr std::size_t block_pixels(std::size_t level) { return level == 0 ? 8 : 64; }
+    // The maximum of one block (0-based block column and row) at a level.
+    float block(std::size_t level, std::size_t block_column, std::size_t block_row) const {
+        const BlockLevel& b = blocks_[level];
+        return b.maxima[block_row * b.columns + block_column];
+    }
+    std::size_t block_columns(std::size_t level) const { return blocks_[level].columns; }
+    std::size_t block_rows(std::size_t level) const { return blocks_[level].rows; }
     // The highest block maximum over the bounding box of two map points, at a level.
     float block_maximum(std::size_t level, double x1, double y1, double x2, double y2) const {
         const BlockLevel& b = blocks_[level];
