@@ -67,6 +67,13 @@ class Terrain {
     // in it is at most that value.
     static constexpr std::size_t block_levels = 2;
     static constexpr std::size_t block_pixels(std::size_t level) { return level == 0 ? 8 : 64; }
+    // The maximum of one block (0-based block column and row) at a level.
+    float block(std::size_t level, std::size_t block_column, std::size_t block_row) const {
+        const BlockLevel& b = blocks_[level];
+        return b.maxima[block_row * b.columns + block_column];
+    }
+    std::size_t block_columns(std::size_t level) const { return blocks_[level].columns; }
+    std::size_t block_rows(std::size_t level) const { return blocks_[level].rows; }
     // The highest block maximum over the bounding box of two map points, at a level.
     float block_maximum(std::size_t level, double x1, double y1, double x2, double y2) const {
         const BlockLevel& b = blocks_[level];
@@ -99,6 +106,19 @@ class Terrain {
         const double bottom =
             double(p[columns_]) + tx * (double(p[columns_ + 1]) - double(p[columns_]));
         return top + ty * (bottom - top);
+    }
+    // Asks the memory system for the pixels height_at(x, y) will read (a hint: no effect on
+    // any value). Evaluations read a DEM of megabytes at scattered places.
+    void prefetch(double x, double y) const {
+        double fx = x * inverse_spacing_x_;
+        double fy = double(rows_ - 1) - y * inverse_spacing_y_;
+        fx = fx < 0.0 ? 0.0 : (fx > last_column_ ? last_column_ : fx);
+        fy = fy < 0.0 ? 0.0 : (fy > last_row_ ? last_row_ : fy);
+        const std::size_t c = std::min(std::size_t(fx), columns_ - 2);
+        const std::size_t r = std::min(std::size_t(fy), rows_ - 2);
+        const float* p = heights_.get() + r * columns_ + c;
+        __builtin_prefetch(p);
+        __builtin_prefetch(p + columns_);
     }
     bool inside_map(double x, double y) const {
         return x >= 0.0 && x <= width() && y >= 0.0 && y <= depth();
