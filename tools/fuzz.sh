@@ -20,7 +20,8 @@ bash tools/install-deps.sh
 cmake --preset fuzz >/dev/null
 nice -n 10 cmake --build --preset fuzz
 
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}"
+# intercept_tls_get_addr=0: see tools/test.sh (a sanitizer-runtime bug with glibc >= 2.25).
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0:intercept_tls_get_addr=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 status=0
 for name in "${harnesses[@]}"; do

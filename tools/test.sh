@@ -21,6 +21,10 @@ ctest --preset ci -j "$jobs"
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build =="
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
-ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}" \
+# intercept_tls_get_addr=0: the sanitizer runtime of GCC 12 (and LLVM up to 16) mistakes a
+# dynamic TLS block that happens to start 16 bytes past a page for glibc 2.19's layout, and its
+# leak checker then dies at exit ("Tracer caught signal 11", google/sanitizers#1322); it struck
+# `starling run --check` of faithful-spso.yaml every time. Leaks are still checked.
+ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0}" \
 UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
   ctest --preset sanitize -j "$jobs"
