@@ -109,15 +109,8 @@ ReferenceCost::ThreatTally ReferenceCost::threat_cost(std::size_t points,
         return false;
     };
     const std::size_t segments = points - 1;
-    if (grid_.empty()) {
-        for (const ThreatBand& t : threats_)
-            for (std::size_t s = 0; s < segments; ++s)
-                if (pair(t, s)) return tally;
-        return tally;
-    }
-    // Many threats: only the pairs the grid finds near each other, in the same order.
-    grid_.for_each_pair(
-        segments,
+    detail::for_each_near_pair(
+        grid_, threats_.size(), segments,
         [&](std::size_t s, double& x0, double& x1, double& y0, double& y1) {
             x0 = box_[s].x_min;
             x1 = box_[s].x_max;

@@ -166,4 +166,16 @@ class ThreatGrid {
     mutable std::vector<std::uint64_t> pairs_;
 };
 
+// The (threat, segment) pairs of a cost evaluation, threats outer and segments inner, until
+// visit returns true: every pair when `grid` is empty (few threats), else only those the grid
+// finds near each other, in the same order, so that both give the same sums bit for bit.
+template <class SegmentBox, class Visit>
+void for_each_near_pair(const ThreatGrid& grid, std::size_t threats, std::size_t segments,
+                        SegmentBox box, Visit visit) {
+    if (!grid.empty()) return grid.for_each_pair(segments, box, visit);
+    for (std::size_t t = 0; t < threats; ++t)
+        for (std::size_t s = 0; s < segments; ++s)
+            if (visit(t, s)) return;
+}
+
 }  // namespace starling::path_planning::detail
