@@ -86,10 +86,12 @@ set(STARLING_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/starling/plugins)
 set(STARLING_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/starling)
 
 install(DIRECTORY framework/include/ algorithms/include/ problems/include/
+                  plugins/path_planning/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/framework/include/starling/version_config.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/starling)
-install(TARGETS starling_framework starling_algorithms starling_problems starling_warnings
+install(TARGETS starling_framework starling_algorithms starling_problems starling_path_planning
+                starling_warnings
         EXPORT starlingTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -8,12 +8,12 @@ find_package(LibKML REQUIRED)
 set(fuzz_harnesses experiment_reader scenario_reader dem_loader genotype_csv runs_jsonl
                    mission_writers)
 set(fuzz_libraries_experiment_reader starling::framework starling::algorithms
-                                     starling::problems starling::path_planning)
+                                     starling::problems starling_path_planning_commands)
 set(fuzz_libraries_scenario_reader starling::path_planning)
 set(fuzz_libraries_dem_loader starling::path_planning GDAL::GDAL)
-set(fuzz_libraries_genotype_csv starling::path_planning)
+set(fuzz_libraries_genotype_csv starling_path_planning_commands)
 set(fuzz_libraries_runs_jsonl starling::framework)
-set(fuzz_libraries_mission_writers starling::path_planning kmldom kmlbase)
+set(fuzz_libraries_mission_writers starling_path_planning_mission kmldom kmlbase)
 
 if(STARLING_FUZZ)
   add_custom_target(fuzz_all)

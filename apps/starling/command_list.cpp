@@ -1,11 +1,14 @@
 #include "commands.hpp"
 
 #include "starling/parameters.hpp"
+#include "starling/registry.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iostream>
 
 namespace po = boost::program_options;
@@ -39,57 +42,38 @@ void print_parameters(const ComponentInfo& info) {
 }  // namespace
 
 int command_list(const std::vector<std::string>& args, const Registry& registry) {
-    po::options_description options("starling list [--json] [algorithms|problems|encodings]");
+    // Kinds a plugin defines (the path-planning plugin's cost terms) are listed the same way,
+    // under their plural: cost-terms.
+    const std::vector<std::string> kinds = listed_kinds(registry);
+    const std::string kind_names = fmt::format("{}", fmt::join(kinds, ", "));
+    po::options_description options("starling list [--json] [KIND]");
     options.add_options()("help,h", "show this help")("json", "print JSON instead of text")(
-        "kind", po::value<std::string>(), "only this kind: algorithms, problems, encodings");
+        "kind", po::value<std::string>(), ("only this kind: " + kind_names).c_str());
     po::positional_options_description positional;
     positional.add("kind", 1);
     po::variables_map vm;
     po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
     po::notify(vm);
     if (vm.count("help")) {
-        std::cout << "Lists every registered algorithm, problem and encoding with its "
-                     "parameters\n(name, type, default, range, meaning).\n\n"
+        std::cout << "Lists every registered algorithm, problem and encoding, and what plugins\n"
+                     "add (cost terms), with its parameters (name, type, default, range,\n"
+                     "meaning).\n\n"
                   << options << "\n";
         return 0;
     }
     const std::string kind = vm.count("kind") ? vm["kind"].as<std::string>() : "";
-    if (!kind.empty() && kind != "algorithms" && kind != "problems" && kind != "encodings") {
-        std::cerr << "starling list: unknown kind '" << kind
-                  << "'; expected algorithms, problems or encodings\n";
+    if (!kind.empty() && std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
+        std::cerr << "starling list: unknown kind '" << kind << "'; expected one of: " << kind_names
+                  << "\n";
         return 2;
     }
-    auto wanted = [&](const char* k) { return kind.empty() || kind == k; };
+    auto wanted = [&](const std::string& k) { return kind.empty() || kind == k; };
 
     if (vm.count("json")) {
-        nlohmann::json j;
-        if (wanted("algorithms")) {
-            j["algorithms"] = nlohmann::json::array();
-            for (const auto& [name, e] : registry.algorithms()) {
-                auto item = to_json(e.info);
-                item["default_encoding"] = e.default_encoding;
-                item["reference"] = e.reference;
-                item["origin"] = e.origin;
-                j["algorithms"].push_back(item);
-            }
-        }
-        if (wanted("problems")) {
-            j["problems"] = nlohmann::json::array();
-            for (const auto& [name, e] : registry.problems()) {
-                auto item = to_json(e.info);
-                item["origin"] = e.origin;
-                j["problems"].push_back(item);
-            }
-        }
-        if (wanted("encodings")) {
-            j["encodings"] = nlohmann::json::array();
-            for (const auto& [name, e] : registry.encodings()) {
-                auto item = to_json(e.info);
-                item["origin"] = e.origin;
-                j["encodings"].push_back(item);
-            }
-        }
-        std::cout << j.dump(2) << "\n";
+        std::cout << to_json(registry, kind.empty() ? std::vector<std::string>{}
+                                                    : std::vector<std::string>{kind})
+                         .dump(2)
+                  << "\n";
         return 0;
     }
     if (wanted("algorithms")) {
@@ -111,6 +95,14 @@ int command_list(const std::vector<std::string>& args, const Registry& registry)
         for (const auto& [name, e] : registry.encodings()) {
             fmt::print("  {:<14} {}\n", name, e.info.summary);
             print_parameters(e.info);
+        }
+    }
+    for (const std::string& k : registry.extension_kinds()) {
+        if (!wanted(k + "s")) continue;
+        fmt::print("{}s:\n", k);
+        for (const ExtensionEntry* e : registry.extensions(k)) {
+            fmt::print("  {:<14} {}\n", e->info.name, e->info.summary);
+            print_parameters(e->info);
         }
     }
     return 0;

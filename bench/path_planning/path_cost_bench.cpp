@@ -11,7 +11,7 @@
 
 #include "starling/algorithms/pso.hpp"
 #include "starling/encodings/register.hpp"
-#include "starling/path_planning/uav_path_problem.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/registry.hpp"
 #include "starling/solve.hpp"
 

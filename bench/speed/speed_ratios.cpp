@@ -15,7 +15,7 @@
 
 #include "starling/algorithms/register.hpp"
 #include "starling/encodings/register.hpp"
-#include "starling/path_planning/uav_path_problem.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/registry.hpp"
 #include "starling/solve.hpp"
 #if defined(STARLING_SPEED_WITH_PAGMO)

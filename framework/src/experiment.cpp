@@ -315,7 +315,9 @@ ProblemContext problem_context(const Experiment& experiment) {
 
 AnyProblem make_problem(const Registry& registry, const ProblemSetup& setup,
                         const ProblemContext& context) {
-    return registry.problem(setup.name).make(setup.parameters, context);
+    ProblemContext with_registry = context;
+    if (!with_registry.registry) with_registry.registry = &registry;
+    return registry.problem(setup.name).make(setup.parameters, with_registry);
 }
 
 AnyOptimizer make_optimizer(const Registry& registry, const AlgorithmSetup& setup) {

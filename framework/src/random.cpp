@@ -15,9 +15,11 @@ constexpr std::uint64_t lower_mask = 0x7FFFFFFFULL;
 constexpr std::uint64_t init_multiplier = 6364136223846793005ULL;
 
 // The block loops are integer shifts, masks and exact conversions: every instruction set gives
-// the same bits, so they are compiled for several and the loader picks the machine's (GCC and
-// Clang function multi-versioning). Elsewhere they are compiled once, for the baseline.
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__) && !defined(__SANITIZE_ADDRESS__)
+// the same bits, so they are compiled for several and the loader picks the machine's (GCC's
+// function multi-versioning). Elsewhere they are compiled once, for the baseline; so with Clang
+// (the fuzzing build), whose version 14 refuses clones of a member declared without them.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__) && \
+    !defined(__SANITIZE_ADDRESS__)
 #define STARLING_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define STARLING_VECTOR_CLONES

@@ -2,8 +2,11 @@
 
 #include "starling/run_settings.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
 
 namespace starling {
 
@@ -69,6 +72,82 @@ void Registry::add(OperatorEntry entry) {
 }
 void Registry::add(CommandEntry entry) {
     add_entry(commands_, std::move(entry), "command", origin_);
+}
+void Registry::add(ExtensionEntry entry) {
+    if (entry.kind.empty()) throw Error(fmt::format("an extension from {} has no kind", origin_));
+    if (!entry.value)
+        throw Error(
+            fmt::format("{} '{}' from {} holds nothing", entry.kind, entry.info.name, origin_));
+    const std::string kind = entry.kind;
+    add_entry(extensions_[kind], std::move(entry), kind, origin_);
+}
+
+const ExtensionEntry* Registry::find_extension(const std::string& kind,
+                                               const std::string& name) const {
+    const auto of_kind = extensions_.find(kind);
+    if (of_kind == extensions_.end()) return nullptr;
+    const auto it = of_kind->second.find(name);
+    return it == of_kind->second.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> Registry::extension_kinds() const {
+    std::vector<std::string> kinds;
+    for (const auto& [kind, entries] : extensions_)
+        if (!entries.empty()) kinds.push_back(kind);
+    return kinds;
+}
+
+std::vector<std::string> listed_kinds(const Registry& registry) {
+    std::vector<std::string> kinds{"algorithms", "problems", "encodings"};
+    for (const std::string& k : registry.extension_kinds())
+        kinds.push_back(k + "s");
+    return kinds;
+}
+
+nlohmann::json to_json(const Registry& registry, const std::vector<std::string>& kinds) {
+    const auto wanted = [&](const std::string& k) {
+        return kinds.empty() || std::find(kinds.begin(), kinds.end(), k) != kinds.end();
+    };
+    const auto described = [](const ComponentInfo& info, const std::string& origin) {
+        nlohmann::json item = to_json(info);
+        item["origin"] = origin;
+        return item;
+    };
+    nlohmann::json j = nlohmann::json::object();
+    if (wanted("algorithms")) {
+        j["algorithms"] = nlohmann::json::array();
+        for (const auto& [name, e] : registry.algorithms()) {
+            nlohmann::json item = described(e.info, e.origin);
+            item["default_encoding"] = e.default_encoding;
+            item["reference"] = e.reference;
+            j["algorithms"].push_back(item);
+        }
+    }
+    if (wanted("problems")) {
+        j["problems"] = nlohmann::json::array();
+        for (const auto& [name, e] : registry.problems())
+            j["problems"].push_back(described(e.info, e.origin));
+    }
+    if (wanted("encodings")) {
+        j["encodings"] = nlohmann::json::array();
+        for (const auto& [name, e] : registry.encodings())
+            j["encodings"].push_back(described(e.info, e.origin));
+    }
+    for (const std::string& kind : registry.extension_kinds()) {
+        if (!wanted(kind + "s")) continue;
+        j[kind + "s"] = nlohmann::json::array();
+        for (const ExtensionEntry* e : registry.extensions(kind))
+            j[kind + "s"].push_back(described(e->info, e->origin));
+    }
+    return j;
+}
+
+std::vector<const ExtensionEntry*> Registry::extensions(const std::string& kind) const {
+    std::vector<const ExtensionEntry*> out;
+    if (const auto of_kind = extensions_.find(kind); of_kind != extensions_.end())
+        for (const auto& [name, entry] : of_kind->second)
+            out.push_back(&entry);
+    return out;
 }
 
 const AlgorithmEntry& Registry::algorithm(const std::string& name) const {

@@ -4,8 +4,8 @@
 
 #include "fuzz_support.hpp"
 
-#include "starling/path_planning/terrain.hpp"
-#include "starling/path_planning/uav_path_problem.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
+#include "starling/path_planning/terrain/terrain.hpp"
 
 #include <cpl_conv.h>
 #include <cpl_vsi.h>

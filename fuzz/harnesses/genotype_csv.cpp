@@ -3,7 +3,7 @@
 
 #include "fuzz_support.hpp"
 
-#include "../../plugins/path_planning/src/genotype_table.hpp"
+#include "../../plugins/path_planning/src/commands/genotype_table.hpp"
 
 #include <cmath>
 

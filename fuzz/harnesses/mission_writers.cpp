@@ -5,7 +5,7 @@
 
 #include "fuzz_support.hpp"
 
-#include "starling/path_planning/mission_files.hpp"
+#include "starling/path_planning/mission/mission_files.hpp"
 
 #include <kml/dom.h>
 #include <nlohmann/json.hpp>

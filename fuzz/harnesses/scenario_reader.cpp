@@ -3,8 +3,8 @@
 
 #include "fuzz_support.hpp"
 
-#include "starling/path_planning/path_model.hpp"
-#include "starling/path_planning/scenario.hpp"
+#include "starling/path_planning/scenario/path_model.hpp"
+#include "starling/path_planning/scenario/scenario.hpp"
 
 #include <cmath>
 

@@ -94,7 +94,7 @@ AnyProblem scenario_problem(const Registry& registry, const std::string& scenari
     if (nodes != 0) given["nodes"] = std::int64_t(nodes);
     const ParameterSet parameters =
         resolve_parameters(entry.info, given, ConfigLocation{"command line", ""});
-    return entry.make(parameters, ProblemContext{"."});
+    return entry.make(parameters, ProblemContext{".", &registry});
 }
 
 py::dict plan(const std::string& scenario, const std::string& algorithm, std::uint64_t seed,
@@ -140,7 +140,8 @@ py::dict evaluate(const std::string& scenario, const std::string& encoding_name,
                         genotypes.ndim()));
     const auto rows = Eigen::Index(genotypes.shape(0));
     const auto dimension = std::size_t(genotypes.shape(1));
-    // From here as `starling evaluate` does it (plugins/path_planning/src/command_evaluate.cpp).
+    // From here as `starling evaluate` does it
+    // (plugins/path_planning/src/commands/command_evaluate.cpp).
     if (dimension % 3 != 0)
         throw Error(fmt::format("genotypes: {} values per row is not 3 per waypoint", dimension));
     const std::size_t waypoints = dimension / 3;
@@ -233,27 +234,7 @@ py::dict load_results(const std::filesystem::path& directory) {
 // `starling list --json` (apps/starling/command_list.cpp) as Python objects.
 py::dict list_components() {
     const auto registry = Session::instance().registry();
-    nlohmann::json j;
-    j["algorithms"] = nlohmann::json::array();
-    for (const auto& [name, e] : registry->algorithms()) {
-        auto item = to_json(e.info);
-        item["default_encoding"] = e.default_encoding;
-        item["reference"] = e.reference;
-        item["origin"] = e.origin;
-        j["algorithms"].push_back(item);
-    }
-    for (const char* kind : {"problems", "encodings"})
-        j[kind] = nlohmann::json::array();
-    for (const auto& [name, e] : registry->problems()) {
-        auto item = to_json(e.info);
-        item["origin"] = e.origin;
-        j["problems"].push_back(item);
-    }
-    for (const auto& [name, e] : registry->encodings()) {
-        auto item = to_json(e.info);
-        item["origin"] = e.origin;
-        j["encodings"].push_back(item);
-    }
+    const nlohmann::json j = to_json(*registry);
     return json_to_python(j).cast<py::dict>();
 }
 

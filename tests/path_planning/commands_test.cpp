@@ -3,7 +3,7 @@
 #include "path_planning_support.hpp"
 #include "shared_data.hpp"
 
-#include "starling/path_planning/uav_path_problem.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -238,4 +238,42 @@ TEST_CASE("every shipped scenario builds and every shipped experiment passes sta
     }
     CHECK(scenarios >= (have_dem ? 18u : 8u));
     CHECK(experiments >= (have_dem ? 5u : 1u));
+}
+
+TEST_CASE("starling list shows the cost terms, and plan prints a scenario's added term",
+          "[path_planning][commands][cost_terms]") {
+    testing::TemporaryFolder folder;
+    const Outcome listed = run_starling("list cost-terms", folder);
+    INFO(listed.out << listed.err);
+    REQUIRE(listed.status == 0);
+    CHECK_THAT(listed.out, Catch::Contains("cost-terms:") && Catch::Contains("no-fly-zones") &&
+                               Catch::Contains("smoothness") && Catch::Contains("margin"));
+    const Outcome json = run_starling("list --json cost-terms", folder);
+    REQUIRE(json.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(json.out);
+    REQUIRE(j.contains("cost-terms"));
+    CHECK(j["cost-terms"].size() >= 5);
+    CHECK_FALSE(j.contains("algorithms"));
+
+    // A scenario that weighs the paper's terms by name and adds a no-fly zone (a GeoJSON square
+    // in WGS84 near the straight line of a placed flat terrain).
+    folder.write("zone.geojson",
+                 R"({"type": "FeatureCollection", "features": [{"type": "Feature",
+                    "properties": {}, "geometry": {"type": "Polygon", "coordinates":
+                    [[[151.2015, -33.8670], [151.2035, -33.8670], [151.2035, -33.8652],
+                      [151.2015, -33.8652], [151.2015, -33.8670]]]}}]})");
+    const auto scenario = folder.write(
+        "zoned.yaml",
+        "mode: safe\n"
+        "terrain: {type: flat, height: 0, width: 2000, depth: 2000, resolution: 10, "
+        "origin: {latitude: -33.87643, longitude: 151.191778}}\n"
+        "start: [100, 1000, 150]\ngoal: [1900, 1000, 150]\nnodes: 5\n"
+        "altitude: {min: 100, max: 200}\nthreats: []\n"
+        "cost: {terms: [{name: no-fly-zones, file: zone.geojson}], weights: {length: 4}}\n");
+    const Outcome planned = run_starling(
+        "plan '" + scenario.string() + "' --set population=30 --set iterations=10", folder);
+    INFO(planned.out << planned.err);
+    REQUIRE((planned.status == 0 || planned.status == 3));
+    CHECK_THAT(planned.out, Catch::Matches("[\\s\\S]*no-fly-zones +[0-9inf.]+[\\s\\S]*"));
+    CHECK_THAT(planned.out, Catch::Matches("[\\s\\S]*F1 +length[\\s\\S]*"));
 }

@@ -7,8 +7,8 @@
 #include "path_planning_support.hpp"
 
 #include "starling/error.hpp"
-#include "starling/path_planning/terrain.hpp"
-#include "starling/path_planning/uav_path_problem.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
+#include "starling/path_planning/terrain/terrain.hpp"
 
 #include <fmt/format.h>
 

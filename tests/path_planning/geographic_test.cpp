@@ -4,8 +4,8 @@
 #include "mission_support.hpp"
 
 #include "starling/error.hpp"
-#include "starling/path_planning/geographic_frame.hpp"
-#include "starling/path_planning/scenario.hpp"
+#include "starling/path_planning/scenario/scenario.hpp"
+#include "starling/path_planning/terrain/geographic_frame.hpp"
 
 using namespace starling;
 using namespace starling::path_planning;

@@ -5,7 +5,7 @@
 #include "mission_support.hpp"
 
 #include "starling/error.hpp"
-#include "starling/path_planning/mission_files.hpp"
+#include "starling/path_planning/mission/mission_files.hpp"
 
 #include <gdal_priv.h>
 #include <kml/dom.h>

@@ -3,9 +3,9 @@
 #include "path_planning_support.hpp"
 
 #include "starling/error.hpp"
-#include "starling/path_planning/path_operators.hpp"
+#include "starling/path_planning/problem/path_operators.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/path_planning/register.hpp"
-#include "starling/path_planning/uav_path_problem.hpp"
 
 using namespace starling;
 using namespace starling::path_planning;

@@ -6,8 +6,8 @@
 
 #include "starling/algorithms/pso.hpp"
 #include "starling/encodings/register.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/path_planning/register.hpp"
-#include "starling/path_planning/uav_path_problem.hpp"
 #include "starling/solve.hpp"
 
 using namespace starling;

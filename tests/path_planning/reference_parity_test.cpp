@@ -5,7 +5,7 @@
 #include "shared_data.hpp"
 
 #include "starling/encodings/register.hpp"
-#include "starling/path_planning/uav_path_problem.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/registry.hpp"
 
 #include <fmt/format.h>

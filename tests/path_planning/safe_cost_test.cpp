@@ -3,8 +3,8 @@
 
 #include "path_planning_support.hpp"
 
-#include "starling/path_planning/safe_cost.hpp"
-#include "starling/path_planning/uav_path_problem.hpp"
+#include "starling/path_planning/cost/paper_terms.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/random.hpp"
 
 #include <cmath>
@@ -48,15 +48,21 @@ std::shared_ptr<PathModel> test_model(std::size_t nodes, double ridge_height = 0
     m->altitude_max = 200.0;
     m->drone_size = 1.0;
     m->danger_distance = 10.0;
-    m->weights = {5.0, 1.0, 10.0, 1.0};
     m->turn_threshold = 0.0;
     m->climb_threshold = 0.0;
     m->ground_clearance = 1.0;
     return m;
 }
 
+// The model with its cost terms built from its settings as they are now (build_path_model does
+// this for a scenario): the tests change a model's settings between evaluations.
+std::shared_ptr<const PathModel> resolved(std::shared_ptr<PathModel> m) {
+    m->terms = resolve_cost_terms(*m, {}, {});
+    return m;
+}
+
 CostBreakdown cost_of(const std::shared_ptr<PathModel>& model, std::vector<double> x) {
-    const UavPathProblem problem(model);
+    const UavPathProblem problem(resolved(model));
     const CostBreakdown b = problem.breakdown(x);
     CHECK(problem.evaluate(x) == b.total);  // the fast path agrees
     return b;
@@ -150,11 +156,11 @@ TEST_CASE("smoothness adds turning angles and changes of climb angle, in degrees
 TEST_CASE("the cylinder clearance is the distance to the solid cylinder", "[path_planning][safe]") {
     const double a[3] = {-100.0, 0.0, 150.0}, b[3] = {100.0, 0.0, 150.0};
     // Unbounded cylinder of radius 10 centred 30 m off the segment: 20 m.
-    CHECK(SafeCost::cylinder_clearance(a, b, 0.0, 30.0, 10.0, infinity) == Approx(20.0));
+    CHECK(ThreatTerm::cylinder_clearance(a, b, 0.0, 30.0, 10.0, infinity) == Approx(20.0));
     // Top at 140 m, right under the segment: 10 m above it.
-    CHECK(SafeCost::cylinder_clearance(a, b, 0.0, 0.0, 10.0, 140.0) == Approx(10.0));
+    CHECK(ThreatTerm::cylinder_clearance(a, b, 0.0, 0.0, 10.0, 140.0) == Approx(10.0));
     // Top at 146 m and 13 m off to the side: the edge of the top is (3, 4) away.
-    CHECK(SafeCost::cylinder_clearance(a, b, 0.0, 13.0, 10.0, 146.0) == Approx(5.0));
+    CHECK(ThreatTerm::cylinder_clearance(a, b, 0.0, 13.0, 10.0, 146.0) == Approx(5.0));
 }
 
 TEST_CASE("the fast ground-clearance check agrees with sampling every point",
@@ -174,7 +180,7 @@ TEST_CASE("the fast ground-clearance check agrees with sampling every point",
     m->ground_clearance = 8.0;
     m->start = {100.0, 100.0, 60.0};
     m->goal = {2900.0, 2900.0, 60.0};
-    const UavPathProblem problem(m);
+    const UavPathProblem problem(resolved(m));
     const Terrain& t = *m->terrain;
     Random random(17);
     std::size_t infeasible = 0, feasible = 0;
@@ -218,7 +224,7 @@ TEST_CASE("safe mode measures how far a path is from feasible", "[safe][constrai
     SECTION("a threat the line passes through: the depth into its collision zone") {
         auto m = test_model(3);
         m->threats = {{500.0, 530.0, 50.0, std::nullopt}};  // collision zone R + D = 51
-        const UavPathProblem problem(m);
+        const UavPathProblem problem(resolved(m));
         const std::vector<double> x{500.0, 500.0, 150.0};
         const ConstrainedCost c = problem.evaluate_constrained(x);
         // Both segments end at (500, 500), 30 m from the centre: 21 m deep, twice.
@@ -227,10 +233,10 @@ TEST_CASE("safe mode measures how far a path is from feasible", "[safe][constrai
         CHECK(std::isinf(problem.evaluate(x)));
         // Moving the threat away shrinks the violation: "less infeasible" is closer to flyable.
         m->threats = {{500.0, 545.0, 50.0, std::nullopt}};
-        CHECK(UavPathProblem(m).evaluate_constrained(x).violation == Approx(2 * 6.0));
+        CHECK(UavPathProblem(resolved(m)).evaluate_constrained(x).violation == Approx(2 * 6.0));
     }
     SECTION("a waypoint above the band: its height beyond h_max") {
-        const UavPathProblem problem(test_model(3));
+        const UavPathProblem problem(resolved(test_model(3)));
         const ConstrainedCost c = problem.evaluate_constrained(std::vector<double>{500, 500, 230});
         CHECK(c.violation == Approx(30.0));
         CHECK(c.cost > 0.0);
@@ -238,12 +244,12 @@ TEST_CASE("safe mode measures how far a path is from feasible", "[safe][constrai
     SECTION("a segment into a ridge: the worst shortfall below the ground clearance") {
         // The ridge is 400 m high; the waypoints fly 150 m above flat ground, so the segments
         // cross it 250 m too low, plus the 1 m clearance.
-        const UavPathProblem problem(test_model(3, 400.0));
+        const UavPathProblem problem(resolved(test_model(3, 400.0)));
         const ConstrainedCost c = problem.evaluate_constrained(std::vector<double>{300, 500, 150});
         CHECK(c.violation == Approx(251.0).margin(1e-6));
     }
     SECTION("a feasible path: no violation and the cost of evaluate()") {
-        const UavPathProblem problem(test_model(3));
+        const UavPathProblem problem(resolved(test_model(3)));
         const std::vector<double> x{500.0, 500.0, 150.0};
         const ConstrainedCost c = problem.evaluate_constrained(x);
         CHECK(c.violation == 0.0);
@@ -253,7 +259,7 @@ TEST_CASE("safe mode measures how far a path is from feasible", "[safe][constrai
 
 TEST_CASE("the problem's initial paths lie near the straight line, inside the band",
           "[constraints][initialization]") {
-    const UavPathProblem problem(test_model(12), 0.05);  // 5 % of 800 m: 40 m
+    const UavPathProblem problem(resolved(test_model(12)), 0.05);  // 5 % of 800 m: 40 m
     Random rng(11);
     std::vector<double> x(3 * 10);
     for (int trial = 0; trial < 20; ++trial) {
@@ -266,5 +272,5 @@ TEST_CASE("the problem's initial paths lie near the straight line, inside the ba
             CHECK(x[3 * k + 2] <= 200.0);
         }
     }
-    CHECK_THROWS_WITH(UavPathProblem(test_model(3), -1.0), Catch::Contains("corridor"));
+    CHECK_THROWS_WITH(UavPathProblem(resolved(test_model(3)), -1.0), Catch::Contains("corridor"));
 }

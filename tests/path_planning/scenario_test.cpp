@@ -5,8 +5,8 @@
 #include "shared_data.hpp"
 
 #include "starling/error.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/path_planning/register.hpp"
-#include "starling/path_planning/uav_path_problem.hpp"
 
 #include <fmt/format.h>
 

@@ -5,7 +5,7 @@
 #include "path_planning_support.hpp"
 
 #include "starling/error.hpp"
-#include "starling/path_planning/terrain.hpp"
+#include "starling/path_planning/terrain/terrain.hpp"
 #include "starling/random.hpp"
 
 #include <algorithm>

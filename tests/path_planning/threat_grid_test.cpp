@@ -3,9 +3,9 @@
 
 #include "path_planning_support.hpp"
 
-#include "starling/path_planning/reference_cost.hpp"
-#include "starling/path_planning/safe_cost.hpp"
-#include "starling/path_planning/threat_grid.hpp"
+#include "starling/path_planning/cost/reference_cost.hpp"
+#include "starling/path_planning/cost/safe_cost.hpp"
+#include "starling/path_planning/cost/threat_grid.hpp"
 #include "starling/random.hpp"
 
 #include <algorithm>
@@ -45,6 +45,15 @@ std::shared_ptr<const PathModel> crowded_model(CostMode mode, std::size_t count,
         }
         m->threats.push_back(t);
     }
+    if (mode == CostMode::safe) m->terms = resolve_cost_terms(*m, {}, {});
+    return m;
+}
+
+// The same model, its threats scanned one by one instead of through the grid.
+std::shared_ptr<const PathModel> without_index(const PathModel& model) {
+    auto m = std::make_shared<PathModel>(model);
+    m->threat_index = false;
+    if (m->mode == CostMode::safe) m->terms = resolve_cost_terms(*m, {}, {});
     return m;
 }
 
@@ -78,13 +87,15 @@ void compare_grid_with_linear_scan(CostMode mode) {
     for (const auto& [count, nodes] : std::vector<std::pair<std::size_t, std::size_t>>{
              {30, 12}, {300, 12}, {2000, 12}, {300, 80}}) {
         const auto model = crowded_model(mode, count, nodes, 7 + count);
-        const Cost indexed(model, true), linear(model, false);
+        const Cost indexed(model), linear(without_index(*model));
         Random random(count);
         std::size_t mismatches = 0, collisions = 0, in_band = 0, feasible = 0;
         for (int i = 0; i < 400; ++i) {
             const std::vector<double> x = random_path(*model, random);
             CostBreakdown a, b;
-            const double fa = indexed.evaluate(x, &a), fb = linear.evaluate(x, &b);
+            indexed.evaluate(x, a);
+            linear.evaluate(x, b);
+            const double fa = a.total, fb = b.total;
             const bool same =
                 same_bits(fa, fb) && same_bits(a.total, b.total) &&
                 same_bits(a.violation, b.violation) &&

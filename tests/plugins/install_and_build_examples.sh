@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs starling into a temporary prefix, moves the prefix (the package must be
-# relocatable), builds examples/plugin-template and examples/grey-wolf out of tree against it
+# relocatable), builds examples/plugin-template, examples/grey-wolf and examples/cost-term-plugin out of tree against it
 # and runs their tests; then checks the three ways of naming a plugin.
 #   install_and_build_examples.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -12,7 +12,7 @@ mv "$work/prefix-first" "$work/prefix"   # relocated after installation
 prefix="$work/prefix"
 starling="$prefix/bin/starling"
 
-for example in plugin-template grey-wolf; do
+for example in plugin-template grey-wolf cost-term-plugin; do
   echo "== $example =="
   cmake -S "$source/examples/$example" -B "$work/$example" -G Ninja \
         -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" >/dev/null

@@ -14,16 +14,22 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
 namespace starling {
 
+class Registry;
+
 // What a problem factory may need beyond its parameters: the folder relative paths in the
-// configuration (a scenario file, a DEM) are resolved against.
+// configuration (a scenario file, a DEM) are resolved against, and the registry the problem was
+// found in, for the components it is built from (the UAV problem's cost terms); null when the
+// problem is built outside one.
 struct ProblemContext {
     std::filesystem::path base_directory = ".";
+    const Registry* registry = nullptr;
 };
 
 struct AlgorithmEntry {
@@ -61,6 +67,18 @@ struct OperatorEntry {
     std::string origin;
 };
 
+// A component of a kind that the framework does not know: a plugin defines the kind (the
+// path-planning plugin's "cost-term") and what its entries hold; the registry stores, lists and
+// finds them, with their origin, like the other components. `value` is the kind's own entry type,
+// type-erased: the kind's owner wrote it and is the one that casts it back, so the kind's name
+// stands for the type.
+struct ExtensionEntry {
+    std::string kind;
+    ComponentInfo info;
+    std::shared_ptr<const void> value;
+    std::string origin;
+};
+
 // A subcommand of `starling` that a plugin adds (the path-planning plugin adds `plan` and
 // `evaluate`). args are the words after the command's name.
 struct CommandEntry {
@@ -78,6 +96,7 @@ class Registry {
     void add(EncodingEntry entry);
     void add(OperatorEntry entry);
     void add(CommandEntry entry);
+    void add(ExtensionEntry entry);
 
     // Lookups by name throw starling::Error listing the valid names.
     const AlgorithmEntry& algorithm(const std::string& name) const;
@@ -88,12 +107,17 @@ class Registry {
     const EncodingEntry* find_encoding(const std::string& name) const;
     const OperatorEntry& variation_operator(const std::string& name) const;
     const CommandEntry* find_command(const std::string& name) const;
+    // nullptr when no entry of that kind has that name.
+    const ExtensionEntry* find_extension(const std::string& kind, const std::string& name) const;
 
     const std::map<std::string, AlgorithmEntry>& algorithms() const { return algorithms_; }
     const std::map<std::string, ProblemEntry>& problems() const { return problems_; }
     const std::map<std::string, EncodingEntry>& encodings() const { return encodings_; }
     const std::map<std::string, OperatorEntry>& operators() const { return operators_; }
     const std::map<std::string, CommandEntry>& commands() const { return commands_; }
+    // Every entry of a kind, by name; and the kinds that have entries.
+    std::vector<const ExtensionEntry*> extensions(const std::string& kind) const;
+    std::vector<std::string> extension_kinds() const;
 
     // The plugin files whose components this registry holds.
     bool has_plugin(const std::string& file) const { return plugins_.count(file) != 0; }
@@ -110,11 +134,19 @@ class Registry {
     std::map<std::string, EncodingEntry> encodings_;
     std::map<std::string, OperatorEntry> operators_;
     std::map<std::string, CommandEntry> commands_;
+    std::map<std::string, std::map<std::string, ExtensionEntry>> extensions_;  // kind, name
     std::set<std::string> plugins_;
     std::string origin_ = "built-in";
 };
 
 using RegisterFunction = void (*)(Registry&);
+
+// What `starling list` lists, by kind: algorithms, problems, encodings, then each extension
+// kind in the plural (cost-terms).
+std::vector<std::string> listed_kinds(const Registry& registry);
+// `starling list --json` (and the Python module's list()): each kind of `kinds` (every listed
+// kind when empty) as an array of components with their parameters and origin.
+nlohmann::json to_json(const Registry& registry, const std::vector<std::string>& kinds = {});
 
 // Builds an encoding of the given name for a problem, with parameters already resolved.
 AnyEncoding make_encoding(const Registry& registry, const std::string& name,

@@ -1,8 +1,9 @@
 #include "starling/path_planning/register.hpp"
 
-#include "commands.hpp"
-#include "starling/path_planning/path_operators.hpp"
-#include "starling/path_planning/uav_path_problem.hpp"
+#include "commands/commands.hpp"
+#include "starling/path_planning/cost/path_cost_term.hpp"
+#include "starling/path_planning/problem/path_operators.hpp"
+#include "starling/path_planning/problem/uav_path_problem.hpp"
 
 #include <fmt/format.h>
 
@@ -37,8 +38,9 @@ void register_components(Registry& registry) {
         [](const ParameterSet& p, const ProblemContext& context) {
             std::filesystem::path file = p.text("scenario");
             if (file.is_relative()) file = context.base_directory / file;
-            return AnyProblem(make_uav_path_problem(
-                file, mode_parameter(p), std::size_t(p.integer("nodes")), p.real("corridor")));
+            return AnyProblem(make_uav_path_problem(file, mode_parameter(p),
+                                                    std::size_t(p.integer("nodes")),
+                                                    p.real("corridor"), context.registry));
         },
         // The label is part of every run's seed, so it depends on the parameters alone: the
         // scenario's stem, plus -n<nodes> when a number of nodes is given.
@@ -48,6 +50,7 @@ void register_components(Registry& registry) {
             return label;
         }});
     register_path_operators(registry);
+    register_cost_terms(registry);
     registry.add(CommandEntry{"plan", "plan one UAV path on a scenario (path-planning plugin)",
                               command_plan});
     registry.add(CommandEntry{"evaluate",

@@ -1,0 +1,276 @@
+#include "starling/path_planning/cost/reference_cost.hpp"
+
+#include "starling/error.hpp"
+#include "starling/path_planning/cost/angles.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace starling::path_planning {
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+// A 45 degree test decided from cross and dot products is trusted only when they differ by more
+// than this (relative); closer calls compute the angles as the public code does.
+constexpr double too_close_to_call = 1e-10;
+
+// Is the angle between two plane vectors, given as |cross| >= 0 and dot, above 45 degrees?
+// Exactly when |cross| > dot; when the two are too close to call, `exact` decides (the public
+// code's own arithmetic).
+template <class Exact>
+inline bool above_45_degrees(double cross, double dot, Exact exact) {
+    const double gap = cross - dot;
+    if (std::abs(gap) > too_close_to_call * (cross + std::abs(dot))) return gap > 0.0;
+    return exact() > 45.0;
+}
+
+// DistP2S.m: distance from point (cx, cy) to the segment a-b, in the public code's arithmetic.
+inline double distance_to_segment(double cx, double cy, double ax, double ay, double bx, double by,
+                                  double length) {
+    if (length != 0.0) {
+        const double abx = bx - ax, aby = by - ay;
+        const double dot_b = (ax - bx) * (cx - bx) + (ay - by) * (cy - by);
+        const double dot_a = abx * (cx - ax) + aby * (cy - ay);
+        if (dot_b * dot_a >= 0.0) {
+            const double det = abx * (cy - ay) - aby * (cx - ax);
+            return std::abs(det) / length;
+        }
+        return std::min(std::sqrt((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy)),
+                        std::sqrt((bx - cx) * (bx - cx) + (by - cy) * (by - cy)));
+    }
+    return std::sqrt((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy));
+}
+
+}  // namespace
+
+ReferenceCost::ReferenceCost(std::shared_ptr<const PathModel> model)
+    : model_(std::move(model)), terrain_(model_->terrain.get()), path_(model_->nodes) {
+    if (model_->mode != CostMode::reference)
+        throw Error("ReferenceCost needs a model built for reference mode");
+    for (const Threat& t : model_->threats)
+        threats_.push_back(
+            {t.x, t.y, t.radius + model_->drone_size,
+             t.radius + model_->drone_size + model_->danger_distance,
+             (t.radius + model_->drone_size + model_->danger_distance) * (1.0 + 1e-12)});
+    {
+        std::vector<double> x, y, reach;
+        for (const ThreatBand& t : threats_) {
+            x.push_back(t.x);
+            y.push_back(t.y);
+            reach.push_back(t.reach);
+        }
+        if (model_->threat_index) grid_ = detail::ThreatGrid(x, y, reach);
+    }
+    start_altitude_ = *model_->altitude(model_->start[0], model_->start[1], model_->start[2]);
+    goal_altitude_ = *model_->altitude(model_->goal[0], model_->goal[1], model_->goal[2]);
+    altitude_middle_ = (model_->altitude_max + model_->altitude_min) / 2.0;
+    const std::size_t n = model_->nodes;
+    ground_index_.resize(n - 2);
+    previous_nonzero_.resize(n - 1);
+    next_nonzero_.resize(n - 1);
+    scratch_.terms.resize(4);
+}
+
+std::unique_ptr<CostModel> ReferenceCost::clone() const {
+    return std::make_unique<ReferenceCost>(*this);
+}
+
+const std::vector<TermName>& ReferenceCost::terms() const {
+    static const std::vector<TermName> names{
+        {"F1", "length", "3D length of the path (pixels and metres, as the public code adds them)"},
+        {"F2", "threats", "danger-band cost near threats, (R + D + S) - d (pixels)"},
+        {"F3", "altitude", "distance of each height from the middle of the band (metres)"},
+        {"F4", "smoothness", "turning and climb-angle changes above 45 degrees (degrees)"}};
+    return names;
+}
+
+ReferenceCost::ThreatTally ReferenceCost::threat_cost(bool stop_at_collision) const {
+    // MyCost.m's order: threats outside, segments inside.
+    ThreatTally tally;
+    // One threat and one segment; true when the evaluation may stop (a collision).
+    auto pair = [&](const ThreatBand& t, std::size_t s) {
+        // The distance to the segment is at least the distance to its bounding box: a threat
+        // clearly farther than the outer band costs nothing.
+        const SegmentBox& b = path_.box[s];
+        const double gap = std::max(std::max(b.x_min - t.x, t.x - b.x_max),
+                                    std::max(b.y_min - t.y, t.y - b.y_max));
+        if (gap > t.reach) return false;
+        const double d = distance_to_segment(t.x, t.y, path_.x[s], path_.y[s], path_.x[s + 1],
+                                             path_.y[s + 1], path_.horizontal[s]);
+        if (d > t.outer) return false;
+        if (d < t.collision) {
+            ++tally.collisions;
+            tally.depth += t.collision - d;
+            return stop_at_collision;
+        }
+        tally.band += t.outer - d;
+        return false;
+    };
+    detail::for_each_near_pair(
+        grid_, threats_.size(), path_.segments(),
+        [&](std::size_t s, double& x0, double& x1, double& y0, double& y1) {
+            x0 = path_.box[s].x_min;
+            x1 = path_.box[s].x_max;
+            y0 = path_.box[s].y_min;
+            y1 = path_.box[s].y_max;
+        },
+        [&](std::size_t t, std::size_t s) { return pair(threats_[t], s); });
+    return tally;
+}
+
+double ReferenceCost::smoothness_cost() const {
+    const std::size_t points = path_.points();
+    const std::size_t segments = path_.segments();
+    const auto& dx = path_.dx;
+    const auto& dy = path_.dy;
+    const auto& horizontal = path_.horizontal;
+    const auto& z = path_.z;
+    // The nearest non-zero horizontal projection at or before / at or after each segment
+    // (MyCost.m's two search loops), -1 when there is none (the zero vector).
+    int last = -1;
+    for (std::size_t s = 0; s < segments; ++s) {
+        if (dx[s] != 0.0 || dy[s] != 0.0) last = int(s);
+        previous_nonzero_[s] = last;
+    }
+    last = -1;
+    for (std::size_t s = segments; s-- > 0;) {
+        if (dx[s] != 0.0 || dy[s] != 0.0) last = int(s);
+        next_nonzero_[s] = last;
+    }
+    // The public code's thresholds are 45 degrees for both (reference_cost_settings()).
+    double cost = 0.0;
+    for (std::size_t v = 1; v + 1 < points; ++v) {
+        const int s1 = previous_nonzero_[v - 1];
+        const int s2 = next_nonzero_[v];
+        const double ax = s1 >= 0 ? dx[std::size_t(s1)] : 0.0;
+        const double ay = s1 >= 0 ? dy[std::size_t(s1)] : 0.0;
+        const double al = s1 >= 0 ? horizontal[std::size_t(s1)] : 0.0;
+        const double bx = s2 >= 0 ? dx[std::size_t(s2)] : 0.0;
+        const double by = s2 >= 0 ? dy[std::size_t(s2)] : 0.0;
+        const double bl = s2 >= 0 ? horizontal[std::size_t(s2)] : 0.0;
+
+        // Turning angle atan2d(|seg1 x seg2|, seg1 . seg2), 0 when either is the zero vector.
+        const double cross = std::abs(ax * by - ay * bx);
+        const double dot = ax * bx + ay * by;
+        if (above_45_degrees(cross, dot, [&] { return atan2d(cross, dot); }))
+            cost += atan2d(cross, dot);
+
+        // Climb angles: vertical differences of the actual points over the (possibly
+        // substituted) horizontal lengths. Their difference exceeds 45 degrees exactly when the
+        // angle between the vectors (length, rise) does; atan2(0, 0) = 0 reads as (1, 0).
+        const double rise1 = z[v] - z[v - 1];
+        const double rise2 = z[v + 1] - z[v];
+        const double u = (al == 0.0 && rise1 == 0.0) ? 1.0 : al;
+        const double w = (bl == 0.0 && rise2 == 0.0) ? 1.0 : bl;
+        auto climb_change = [&] { return std::abs(atan2d(rise2, bl) - atan2d(rise1, al)); };
+        if (above_45_degrees(std::abs(u * rise2 - rise1 * w), u * w + rise1 * rise2, climb_change))
+            cost += climb_change();
+    }
+    return cost;
+}
+
+bool ReferenceCost::load_plane(std::span<const double> x) const {
+    const std::size_t waypoints = model_->points();
+    if (x.size() != 3 * waypoints) throw Error("uav-path: decision vector of the wrong size");
+    const std::size_t columns = terrain_->columns();
+    const double max_column = double(columns), max_row = double(terrain_->rows());
+    const float* heights = terrain_->data();
+    for (std::size_t k = 0, i = 0; k < waypoints; ++k, i += 3) {
+        const double X = x[i], Y = x[i + 1];
+        // MATLAB's round (halves away from zero) lands on [1, columns] exactly for X in
+        // [0.5, columns + 0.5); there it equals truncating X + 0.5, which is exact below 2^52
+        // or rounds only across a power of two, where both give the same integer.
+        // Off the grid the public code would fail to index H: the path is infeasible.
+        if (!(X >= 0.5 && X < max_column + 0.5 && Y >= 0.5 && Y < max_row + 0.5)) return false;
+        const auto column = std::size_t(X + 0.5), row = std::size_t(Y + 0.5);
+        ground_index_[k] = (row - 1) * columns + column - 1;
+        // The DEM is megabytes read at scattered places: ask for the line now, so that the
+        // threat cost, which needs no height, runs while it arrives.
+        __builtin_prefetch(heights + ground_index_[k]);
+    }
+    path_.load_plane(model_->start, x, model_->goal);
+    return true;
+}
+
+void ReferenceCost::load_heights(std::span<const double> x, double& altitude_cost,
+                                 double& below_ground) const {
+    const std::size_t waypoints = model_->points();
+    const float* heights = terrain_->data();
+    auto& z = path_.z;
+    z[0] = start_altitude_;
+    altitude_cost = 0.0;
+    below_ground = 0.0;
+    for (std::size_t k = 0, i = 2; k < waypoints; ++k, i += 3) {
+        const double Z = x[i];
+        const float ground = heights[ground_index_[k]];
+        z[k + 1] = double(float(Z) + ground);  // single precision, as MATLAB's double + single
+        altitude_cost += std::abs(Z - altitude_middle_);
+        if (Z < 0.0) below_ground -= Z;  // MyCost.m: J3 = inf
+    }
+    z[waypoints + 1] = goal_altitude_;
+}
+
+double ReferenceCost::evaluate(std::span<const double> x) const {
+    return evaluate(x, nullptr);
+}
+
+void ReferenceCost::evaluate(std::span<const double> x, CostBreakdown& breakdown) const {
+    evaluate(x, &breakdown);
+}
+
+double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) const {
+    if (!load_plane(x)) {
+        if (breakdown) {
+            breakdown->terms.assign(4, infinity);
+            breakdown->total = breakdown->violation = breakdown->relaxed_total = infinity;
+            breakdown->feasible = false;
+        }
+        return infinity;
+    }
+    // The terms are independent sums, so their order changes no value. The threat cost comes
+    // first: it needs no height, and a collision (+inf) ends an evaluation without the DEM.
+    const ThreatTally tally = threat_cost(breakdown == nullptr);
+    const double threats = tally.collisions ? infinity : tally.band;
+    if (!breakdown && threats == infinity) return infinity;
+
+    double altitude_cost = 0.0, below_ground = 0.0;
+    load_heights(x, altitude_cost, below_ground);
+    const double finite_altitude = altitude_cost;
+    if (below_ground > 0.0) altitude_cost = infinity;
+    if (!breakdown && altitude_cost == infinity) return infinity;
+
+    double length = 0.0;
+    for (std::size_t s = 0; s < path_.segments(); ++s) {
+        const double dx = path_.dx[s], dy = path_.dy[s], dz = path_.z[s + 1] - path_.z[s];
+        length += std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
+    const double smoothness = smoothness_cost();
+    // MyCost.m's weights b1..b4 (reference_cost_settings()).
+    static constexpr std::array<double, 4> b{5.0, 1.0, 10.0, 1.0};
+    const double total = b[0] * length + b[1] * threats + b[2] * altitude_cost + b[3] * smoothness;
+    if (breakdown) {
+        breakdown->terms.assign({length, threats, altitude_cost, smoothness});
+        breakdown->total = total;
+        breakdown->feasible = total < infinity;
+        breakdown->violation = tally.depth + below_ground;
+        // Each collision counts the band's edge value (R + D + S) - (R + D) = S.
+        const double relaxed_threats =
+            tally.band + double(tally.collisions) * model_->danger_distance;
+        breakdown->relaxed_total = tally.collisions || below_ground > 0.0
+                                       ? b[0] * length + b[1] * relaxed_threats +
+                                             b[2] * finite_altitude + b[3] * smoothness
+                                       : total;
+    }
+    return total;
+}
+
+ConstrainedCost ReferenceCost::evaluate_constrained(std::span<const double> x) const {
+    evaluate(x, &scratch_);
+    return {scratch_.relaxed_total, scratch_.violation};
+}
+
+}  // namespace starling::path_planning
