@@ -2,6 +2,8 @@
 
 #include "detail/population.hpp"
 
+#include "starling/registry.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -61,8 +63,10 @@ Abc::Abc(Settings settings) : settings_(settings) {
     if (settings_.population < 2) throw Error("abc: population must be at least 2");
 }
 
-Abc::Abc(const ParameterSet& p)
-    : Abc(Settings{std::size_t(p.integer("population")), std::size_t(p.integer("limit"))}) {}
+Abc::Settings::Settings() : Settings(default_parameters({"abc", "", Abc::parameters()})) {}
+
+Abc::Settings::Settings(const ParameterSet& p)
+    : population(std::size_t(p.integer("population"))), limit(std::size_t(p.integer("limit"))) {}
 
 void Abc::optimize(Run& run) const {
     detail::require_coordinates(run, "abc");

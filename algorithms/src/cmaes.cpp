@@ -2,6 +2,8 @@
 
 #include "detail/population.hpp"
 
+#include "starling/registry.hpp"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -358,11 +360,17 @@ Cmaes::Cmaes(Settings settings) : settings_(settings) {
         throw Error("cmaes: population (lambda) must be 0 or at least 2");
 }
 
-Cmaes::Cmaes(const ParameterSet& p)
-    : Cmaes(Settings{std::size_t(p.integer("population")), p.real("sigma0"),
-                     p.text("initial_mean") == "random", p.text("restarts") == "ipop",
-                     std::size_t(p.integer("max_restarts")), p.real("population_growth"),
-                     p.real("tolerance_x"), p.real("tolerance_fun")}) {}
+Cmaes::Settings::Settings() : Settings(default_parameters({"cmaes", "", Cmaes::parameters()})) {}
+
+Cmaes::Settings::Settings(const ParameterSet& p)
+    : population(std::size_t(p.integer("population"))),
+      sigma0(p.real("sigma0")),
+      random_start(p.text("initial_mean") == "random"),
+      ipop(p.text("restarts") == "ipop"),
+      max_restarts(std::size_t(p.integer("max_restarts"))),
+      population_growth(p.real("population_growth")),
+      tolerance_x(p.real("tolerance_x")),
+      tolerance_fun(p.real("tolerance_fun")) {}
 
 void Cmaes::optimize(Run& run) const {
     detail::require_coordinates(run, "cmaes");

@@ -2,6 +2,8 @@
 
 #include "detail/population.hpp"
 
+#include "starling/registry.hpp"
+
 #include <limits>
 
 namespace starling::algorithms {
@@ -17,8 +19,12 @@ std::vector<ParameterSpec> De::parameters() {
 
 De::De(Settings settings) : settings_(settings) {}
 
-De::De(const ParameterSet& p)
-    : De(Settings{std::size_t(p.integer("population")), p.real("F"), p.real("CR")}) {}
+De::Settings::Settings() : Settings(default_parameters({"de", "", De::parameters()})) {}
+
+De::Settings::Settings(const ParameterSet& p)
+    : population(std::size_t(p.integer("population"))),
+      differential_weight(p.real("F")),
+      crossover_rate(p.real("CR")) {}
 
 void De::optimize(Run& run) const {
     detail::require_coordinates(run, "de");

@@ -135,14 +135,34 @@ Ga::Ga(Settings settings) : settings_(std::move(settings)) {
         if (!op) throw Error("ga: an operator in settings.operators is null");
 }
 
+Ga::Settings::Settings() : Settings(default_parameters({"ga", "", Ga::parameters()})) {}
+
+Ga::Settings::Settings(const ParameterSet& p)
+    : population(std::size_t(p.integer("population"))),
+      tournament(std::size_t(p.integer("tournament"))),
+      elites(std::size_t(p.integer("elites"))),
+      crossover(p.text("crossover") == "blend" ? Crossover::blend : Crossover::sbx),
+      crossover_rate(p.real("crossover_rate")),
+      sbx_eta(p.real("sbx_eta")),
+      blend_alpha(p.real("blend_alpha")),
+      mutation(p.text("mutation") == "gaussian" ? Mutation::gaussian : Mutation::polynomial),
+      mutated_genes(p.real("mutated_genes")),
+      polynomial_eta(p.real("polynomial_eta")),
+      gaussian_sigma(p.real("gaussian_sigma")),
+      operator_rate(p.real("operator_rate")) {}
+
+namespace {
+
+Ga::Settings with_operators(Ga::Settings settings, const ParameterSet& p,
+                            const Registry& registry) {
+    settings.operators = resolve_operators(p.text("operators"), registry);
+    return settings;
+}
+
+}  // namespace
+
 Ga::Ga(const ParameterSet& p, const Registry& registry)
-    : Ga(Settings{std::size_t(p.integer("population")), std::size_t(p.integer("tournament")),
-                  std::size_t(p.integer("elites")),
-                  p.text("crossover") == "blend" ? Crossover::blend : Crossover::sbx,
-                  p.real("crossover_rate"), p.real("sbx_eta"), p.real("blend_alpha"),
-                  p.text("mutation") == "gaussian" ? Mutation::gaussian : Mutation::polynomial,
-                  p.real("mutated_genes"), p.real("polynomial_eta"), p.real("gaussian_sigma"),
-                  resolve_operators(p.text("operators"), registry), p.real("operator_rate")}) {}
+    : Ga(with_operators(Settings(p), p, registry)) {}
 
 void Ga::optimize(Run& run) const {
     const auto D = Eigen::Index(run.dimension());

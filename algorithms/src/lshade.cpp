@@ -3,6 +3,8 @@
 #include "detail/population.hpp"
 #include "detail/run_length.hpp"
 
+#include "starling/registry.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -61,10 +63,14 @@ Lshade::Lshade(Settings settings) : settings_(settings) {
     if (settings_.memory_size < 1) throw Error("lshade: memory_size must be at least 1");
 }
 
-Lshade::Lshade(const ParameterSet& p)
-    : Lshade(Settings{
-          std::size_t(p.integer("initial_population")), std::size_t(p.integer("min_population")),
-          std::size_t(p.integer("memory_size")), p.real("archive_rate"), p.real("p_best")}) {}
+Lshade::Settings::Settings() : Settings(default_parameters({"lshade", "", Lshade::parameters()})) {}
+
+Lshade::Settings::Settings(const ParameterSet& p)
+    : initial_population(std::size_t(p.integer("initial_population"))),
+      min_population(std::size_t(p.integer("min_population"))),
+      memory_size(std::size_t(p.integer("memory_size"))),
+      archive_rate(p.real("archive_rate")),
+      p_best(p.real("p_best")) {}
 
 void Lshade::optimize(Run& run) const {
     detail::require_coordinates(run, "lshade");

@@ -2,6 +2,8 @@
 
 #include "detail/population.hpp"
 
+#include "starling/registry.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <vector>
@@ -24,14 +26,16 @@ std::vector<ParameterSpec> Pso::parameters() {
     };
 }
 
-Pso::Pso(const ParameterSet& p)
-    : settings_{std::size_t(p.integer("population")),
-                p.real("w"),
-                p.real("w_damping"),
-                p.real("c1"),
-                p.real("c2"),
-                p.real("velocity_fraction"),
-                p.text("update") == "asynchronous"} {}
+Pso::Settings::Settings() : Settings(default_parameters({"pso", "", Pso::parameters()})) {}
+
+Pso::Settings::Settings(const ParameterSet& p)
+    : population(std::size_t(p.integer("population"))),
+      inertia(p.real("w")),
+      inertia_damping(p.real("w_damping")),
+      c1(p.real("c1")),
+      c2(p.real("c2")),
+      velocity_fraction(p.real("velocity_fraction")),
+      asynchronous(p.text("update") == "asynchronous") {}
 
 void Pso::optimize(Run& run) const {
     const auto D = Eigen::Index(run.dimension());

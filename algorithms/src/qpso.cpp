@@ -3,6 +3,8 @@
 #include "detail/population.hpp"
 #include "detail/run_length.hpp"
 
+#include "starling/registry.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -20,9 +22,12 @@ std::vector<ParameterSpec> Qpso::parameters() {
 
 Qpso::Qpso(Settings settings) : settings_(settings) {}
 
-Qpso::Qpso(const ParameterSet& p)
-    : Qpso(Settings{std::size_t(p.integer("population")), p.real("beta_start"),
-                    p.real("beta_end")}) {}
+Qpso::Settings::Settings() : Settings(default_parameters({"qpso", "", Qpso::parameters()})) {}
+
+Qpso::Settings::Settings(const ParameterSet& p)
+    : population(std::size_t(p.integer("population"))),
+      beta_start(p.real("beta_start")),
+      beta_end(p.real("beta_end")) {}
 
 void Qpso::optimize(Run& run) const {
     const auto D = Eigen::Index(run.dimension());

@@ -1,7 +1,9 @@
 #include "starling/algorithms/spso_plus.hpp"
 
 #include "detail/population.hpp"
+
 #include "detail/run_length.hpp"
+#include "starling/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -85,27 +87,28 @@ SpsoPlus::SpsoPlus(Settings settings) : settings_(settings) {
             std::to_string(settings_.swarms) + " with a neighbourhood topology");
 }
 
-SpsoPlus::SpsoPlus(const ParameterSet& p)
-    : SpsoPlus(Settings{
-          std::size_t(p.integer("population")),
-          p.real("w"),
-          p.real("w_damping"),
-          p.real("w_end"),
-          p.real("c1"),
-          p.real("c2"),
-          p.real("velocity_fraction"),
-          parse_topology(p.text("topology")),
-          std::size_t(p.integer("swarms")),
-          p.real("merge_at"),
-          p.text("inertia") == "linear" ? Inertia::linear : Inertia::damped,
-          p.boolean("opposition"),
-          std::size_t(p.integer("restart_after")),
-          p.real("restart_tolerance"),
-          p.boolean("restart_keeps_best"),
-          std::size_t(p.integer("local_search_every")),
-          std::size_t(p.integer("local_search_evaluations")),
-          p.real("local_search_step"),
-      }) {}
+SpsoPlus::Settings::Settings()
+    : Settings(default_parameters({"spso-plus", "", SpsoPlus::parameters()})) {}
+
+SpsoPlus::Settings::Settings(const ParameterSet& p)
+    : population(std::size_t(p.integer("population"))),
+      inertia(p.real("w")),
+      inertia_damping(p.real("w_damping")),
+      inertia_end(p.real("w_end")),
+      c1(p.real("c1")),
+      c2(p.real("c2")),
+      velocity_fraction(p.real("velocity_fraction")),
+      topology(parse_topology(p.text("topology"))),
+      swarms(std::size_t(p.integer("swarms"))),
+      merge_at(p.real("merge_at")),
+      inertia_schedule(p.text("inertia") == "linear" ? Inertia::linear : Inertia::damped),
+      opposition(p.boolean("opposition")),
+      restart_after(std::size_t(p.integer("restart_after"))),
+      restart_tolerance(p.real("restart_tolerance")),
+      restart_keeps_best(p.boolean("restart_keeps_best")),
+      local_search_every(std::size_t(p.integer("local_search_every"))),
+      local_search_evaluations(std::size_t(p.integer("local_search_evaluations"))),
+      local_search_step(p.real("local_search_step")) {}
 
 SpsoPlus::Report SpsoPlus::optimize_with_report(Run& run) const {
     detail::require_coordinates(run, "spso-plus");

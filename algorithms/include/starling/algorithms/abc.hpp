@@ -34,13 +34,17 @@ namespace starling::algorithms {
 
 class Abc {
   public:
+    // The defaults are written once, in parameters(): Settings() is parameters() at their
+    // defaults, and Settings(p) reads each field from its parameter by name (abc.cpp).
     struct Settings {
-        std::size_t population = 250;  // food sources = employed bees = onlookers
-        std::size_t limit = 0;         // trials before a source is abandoned; 0: population x D
+        Settings();
+        explicit Settings(const ParameterSet& parameters);
+        std::size_t population;  // food sources = employed bees = onlookers
+        std::size_t limit;       // trials before a source is abandoned; 0: population x D
     };
 
     explicit Abc(Settings settings);
-    explicit Abc(const ParameterSet& parameters);
+    explicit Abc(const ParameterSet& parameters) : Abc(Settings(parameters)) {}
 
     std::string name() const { return "abc"; }
     const Settings& settings() const { return settings_; }

@@ -48,19 +48,23 @@ namespace starling::algorithms {
 
 class Cmaes {
   public:
+    // The defaults are written once, in parameters(): Settings() is parameters() at their
+    // defaults, and Settings(p) reads each field from its parameter by name (cmaes.cpp).
     struct Settings {
-        std::size_t population = 0;  // lambda; 0: 4 + floor(3 ln n)
-        double sigma0 = 0.3;         // initial step, a fraction of each coordinate's range
-        bool random_start = true;    // initial mean uniform in the box, else its centre
-        bool ipop = false;           // restart with a larger population when converged
-        std::size_t max_restarts = 9;
-        double population_growth = 2.0;
-        double tolerance_x = 1e-12;    // in unit-cube coordinates
-        double tolerance_fun = 1e-12;  // in fitness units
+        Settings();
+        explicit Settings(const ParameterSet& parameters);
+        std::size_t population;  // lambda; 0: 4 + floor(3 ln n)
+        double sigma0;           // initial step, a fraction of each coordinate's range
+        bool random_start;       // initial_mean = random: uniform in the box, else its centre
+        bool ipop;               // restarts = ipop: restart with a larger population
+        std::size_t max_restarts;
+        double population_growth;
+        double tolerance_x;    // in unit-cube coordinates
+        double tolerance_fun;  // in fitness units
     };
 
     explicit Cmaes(Settings settings);
-    explicit Cmaes(const ParameterSet& parameters);
+    explicit Cmaes(const ParameterSet& parameters) : Cmaes(Settings(parameters)) {}
 
     std::string name() const { return "cmaes"; }
     const Settings& settings() const { return settings_; }

@@ -19,14 +19,18 @@ namespace starling::algorithms {
 
 class De {
   public:
+    // The defaults are written once, in parameters(): Settings() is parameters() at their
+    // defaults, and Settings(p) reads each field from its parameter by name (de.cpp).
     struct Settings {
-        std::size_t population = 100;
-        double differential_weight = 0.5;  // F
-        double crossover_rate = 0.9;       // CR
+        Settings();
+        explicit Settings(const ParameterSet& parameters);
+        std::size_t population;
+        double differential_weight;  // F
+        double crossover_rate;       // CR
     };
 
     explicit De(Settings settings);
-    explicit De(const ParameterSet& parameters);
+    explicit De(const ParameterSet& parameters) : De(Settings(parameters)) {}
 
     std::string name() const { return "de"; }
     const Settings& settings() const { return settings_; }

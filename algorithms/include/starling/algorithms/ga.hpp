@@ -39,20 +39,26 @@ class Ga {
     enum class Crossover { sbx, blend };
     enum class Mutation { polynomial, gaussian };
 
+    // The defaults are written once, in parameters(): Settings() is parameters() at their
+    // defaults, and Settings(p) reads each field from its parameter by name (ga.cpp).
+    // The operators are objects, not a parameter: Settings(p) leaves them empty, and
+    // Ga(p, registry) builds the ones p.text("operators") names.
     struct Settings {
-        std::size_t population = 500;
-        std::size_t tournament = 2;
-        std::size_t elites = 2;
-        Crossover crossover = Crossover::sbx;
-        double crossover_rate = 0.9;
-        double sbx_eta = 15.0;
-        double blend_alpha = 0.5;
-        Mutation mutation = Mutation::polynomial;
-        double mutated_genes = 1.0;  // expected mutated coordinates per child
-        double polynomial_eta = 20.0;
-        double gaussian_sigma = 0.1;  // fraction of each coordinate's range
+        Settings();
+        explicit Settings(const ParameterSet& parameters);
+        std::size_t population;
+        std::size_t tournament;
+        std::size_t elites;
+        Crossover crossover;
+        double crossover_rate;
+        double sbx_eta;
+        double blend_alpha;
+        Mutation mutation;
+        double mutated_genes;  // expected mutated coordinates per child
+        double polynomial_eta;
+        double gaussian_sigma;  // fraction of each coordinate's range
         std::vector<std::shared_ptr<const VariationOperator>> operators;
-        double operator_rate = 0.2;
+        double operator_rate;
     };
 
     explicit Ga(Settings settings);

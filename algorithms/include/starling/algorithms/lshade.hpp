@@ -36,16 +36,20 @@ namespace starling::algorithms {
 
 class Lshade {
   public:
+    // The defaults are written once, in parameters(): Settings() is parameters() at their
+    // defaults, and Settings(p) reads each field from its parameter by name (lshade.cpp).
     struct Settings {
-        std::size_t initial_population = 0;  // 0: 18 x dimension
-        std::size_t min_population = 4;
-        std::size_t memory_size = 6;  // H
-        double archive_rate = 2.6;
-        double p_best = 0.11;
+        Settings();
+        explicit Settings(const ParameterSet& parameters);
+        std::size_t initial_population;  // 0: 18 x dimension
+        std::size_t min_population;
+        std::size_t memory_size;  // H
+        double archive_rate;
+        double p_best;
     };
 
     explicit Lshade(Settings settings);
-    explicit Lshade(const ParameterSet& parameters);
+    explicit Lshade(const ParameterSet& parameters) : Lshade(Settings(parameters)) {}
 
     std::string name() const { return "lshade"; }
     const Settings& settings() const { return settings_; }

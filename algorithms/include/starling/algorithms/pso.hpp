@@ -17,18 +17,22 @@ namespace starling::algorithms {
 
 class Pso {
   public:
+    // The defaults are written once, in parameters(): Settings() is parameters() at their
+    // defaults, and Settings(p) reads each field from its parameter by name (pso.cpp).
     struct Settings {
-        std::size_t population = 500;
-        double inertia = 1.0;
-        double inertia_damping = 0.98;
-        double c1 = 1.5;
-        double c2 = 1.5;
-        double velocity_fraction = 0.5;
-        bool asynchronous = true;
+        Settings();
+        explicit Settings(const ParameterSet& parameters);
+        std::size_t population;
+        double inertia;  // w
+        double inertia_damping;
+        double c1;
+        double c2;
+        double velocity_fraction;
+        bool asynchronous;  // update
     };
 
     explicit Pso(Settings settings) : settings_(settings) {}
-    explicit Pso(const ParameterSet& parameters);
+    explicit Pso(const ParameterSet& parameters) : Pso(Settings(parameters)) {}
 
     std::string name() const { return "pso"; }
     const Settings& settings() const { return settings_; }

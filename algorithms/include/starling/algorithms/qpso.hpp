@@ -19,14 +19,18 @@ namespace starling::algorithms {
 
 class Qpso {
   public:
+    // The defaults are written once, in parameters(): Settings() is parameters() at their
+    // defaults, and Settings(p) reads each field from its parameter by name (qpso.cpp).
     struct Settings {
-        std::size_t population = 500;
-        double beta_start = 1.0;
-        double beta_end = 0.5;
+        Settings();
+        explicit Settings(const ParameterSet& parameters);
+        std::size_t population;
+        double beta_start;
+        double beta_end;
     };
 
     explicit Qpso(Settings settings);
-    explicit Qpso(const ParameterSet& parameters);
+    explicit Qpso(const ParameterSet& parameters) : Qpso(Settings(parameters)) {}
 
     std::string name() const { return "qpso"; }
     const Settings& settings() const { return settings_; }

@@ -50,29 +50,33 @@ class SpsoPlus {
   public:
     enum class Topology { global, ring, von_neumann };
     enum class Inertia { damped, linear };
+    // The defaults are written once, in parameters(): Settings() is parameters() at their
+    // defaults, and Settings(p) reads each field from its parameter by name (spso_plus.cpp).
     struct Settings {
-        std::size_t population = 500;
-        double inertia = 1.0;
-        double inertia_damping = 0.98;
-        double inertia_end = 0.1;  // the linear schedule's final inertia
-        double c1 = 1.5;
-        double c2 = 1.5;
-        double velocity_fraction = 0.5;
-        Topology topology = Topology::global;
-        std::size_t swarms = 2;  // independent sub-swarms until merge_at
-        double merge_at = 0.7;   // fraction of the run's length
-        Inertia inertia_schedule = Inertia::linear;
-        bool opposition = false;
-        std::size_t restart_after = 0;  // 0 = no restarts
-        double restart_tolerance = 1e-6;
-        bool restart_keeps_best = true;      // false: the fresh swarm does not see the old best
-        std::size_t local_search_every = 0;  // 0 = no local search
-        std::size_t local_search_evaluations = 0;
-        double local_search_step = 0.01;
+        Settings();
+        explicit Settings(const ParameterSet& parameters);
+        std::size_t population;
+        double inertia;          // w
+        double inertia_damping;  // w_damping
+        double inertia_end;      // w_end: the linear schedule's final inertia
+        double c1;
+        double c2;
+        double velocity_fraction;
+        Topology topology;
+        std::size_t swarms;        // independent sub-swarms until merge_at
+        double merge_at;           // fraction of the run's length
+        Inertia inertia_schedule;  // inertia
+        bool opposition;
+        std::size_t restart_after;  // 0 = no restarts
+        double restart_tolerance;
+        bool restart_keeps_best;         // false: the fresh swarm does not see the old best
+        std::size_t local_search_every;  // 0 = no local search
+        std::size_t local_search_evaluations;
+        double local_search_step;
     };
 
     explicit SpsoPlus(Settings settings);
-    explicit SpsoPlus(const ParameterSet& parameters);
+    explicit SpsoPlus(const ParameterSet& parameters) : SpsoPlus(Settings(parameters)) {}
 
     // What one run did, for tests and ablations.
     struct Report {
