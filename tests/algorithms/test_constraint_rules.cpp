@@ -3,7 +3,7 @@
 // the death penalty must reach a larger one it can only find by search. An algorithm added to
 // the registry is covered without editing this file.
 
-#include "algorithm_testing.hpp"
+#include "contract_checks.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -43,7 +43,7 @@ struct Ball {
 
 RunResult run_with_rule(const std::string& algorithm, const std::string& rule, double radius,
                         std::uint64_t seed) {
-    Overrides parameters = small_population(algorithm, 20);
+    Overrides parameters = small_settings(test_registry().algorithm(algorithm).info, 20);
     parameters["constraints"] = rule;
     parameters["initialization"] = std::string("uniform");
     const AlgorithmEntry& entry = test_registry().algorithm(algorithm);
@@ -77,7 +77,7 @@ TEST_CASE(
     "region",
     "[algorithms][constraints]") {
     const std::vector<std::string> names = registered_algorithms();
-    REQUIRE(names.size() >= 10);  // the nine built-in names and the tests' throw-away one
+    REQUIRE(names.size() >= 11);  // the ten built-in names and the tests' throw-away one
     for (const std::string& name : names) {
         for (const std::string rule : {"deb", "penalty"}) {
             INFO(name << " under constraints: " << rule);
@@ -105,7 +105,7 @@ TEST_CASE("the death penalty finds a feasible region by search alone",
 TEST_CASE("an infeasible best reports its violation", "[algorithms][constraints]") {
     // Too few evaluations to reach the ball: under deb the best is the least violating solution
     // seen, reported with +inf fitness and its violation; under death nothing ranks it.
-    Overrides p = small_population("pso", 20);
+    Overrides p = small_settings(test_registry().algorithm("pso").info, 20);
     p["constraints"] = std::string("deb");
     const AlgorithmEntry& entry = test_registry().algorithm("pso");
     const ParameterSet parameters =

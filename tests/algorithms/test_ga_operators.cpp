@@ -66,8 +66,10 @@ TEST_CASE("ga: an unknown operator is a clear error listing the known ones", "[a
         CHECK_THAT(message, Catch::Contains("test-lower-one"));
         CHECK_THAT(message, Catch::Contains("test-overshoot"));
     }
-    // With no operator registered at all the message says so.
-    CHECK_THROWS_WITH(make_algorithm("ga", {{"operators", std::string("path-add-node")}}),
+    // With no operator registered at all (no plugin loaded either) the message says so.
+    Registry builtin;
+    algorithms::register_components(builtin);
+    CHECK_THROWS_WITH(make_algorithm("ga", {{"operators", std::string("path-add-node")}}, builtin),
                       Catch::Contains("'path-add-node'") && Catch::Contains("(none)"));
 }
 

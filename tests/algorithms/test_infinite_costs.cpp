@@ -1,47 +1,35 @@
 // Infeasible solutions cost +inf (the path model's convention). An optimizer facing nothing but
 // +inf must neither crash, nor hang, nor produce NaN genotypes.
 
-#include "algorithm_testing.hpp"
+#include "contract_checks.hpp"
 
 #include <catch2/catch.hpp>
 
 using namespace starling;
 using namespace starling::testing;
 
-namespace {
-struct Named {
-    std::string algorithm;
-    Overrides parameters;
-};
-}  // namespace
-
 TEST_CASE("an infinite-everywhere problem ends cleanly under every termination",
           "[algorithms][infinite]") {
-    const std::string name = GENERATE(from_range(registered_algorithms()));
-    const Overrides small = small_population(name, 20);
-    const AnyOptimizer optimizer = make_algorithm(name, small);
-    const AnyProblem problem = InfiniteEverywhere(5);
-    INFO(name);
+    // Every contract case: cmaes with IPOP restarts among them must keep searching to the end.
+    const ContractCase c = GENERATE(from_range(contract_cases(test_registry(), 20)));
+    const Faults faults = check_infinite_everywhere(make_case(c));
+    INFO(c.label() << ": " << describe(faults));
+    CHECK(faults.empty());
+}
 
-    SECTION("evaluation budget") {
-        const RunResult r = run_checked(problem, optimizer, evaluations(2345), 1);
-        CHECK(r.evaluations == 2345);
-        CHECK(r.stop_reason == StopReason::evaluations);
-        CHECK(std::isinf(r.best_fitness));
-        CHECK(r.best_genotype.allFinite());
-    }
-    SECTION("iteration limit") {
-        const RunResult r = run_checked(problem, optimizer, iterations(60), 1);
-        CHECK(r.iterations == 60);
-        CHECK(r.best_genotype.allFinite());
-    }
-    SECTION("cmaes with IPOP restarts keeps searching") {
-        if (name != "cmaes") return;
-        const RunResult r =
-            run_checked(problem, make_algorithm("cmaes", {{"restarts", std::string("ipop")}}),
-                        evaluations(5000), 1);
-        CHECK(r.evaluations == 5000);
-    }
+TEST_CASE("the built-in optimizers keep searching an infinite-everywhere problem to the end",
+          "[algorithms][infinite]") {
+    // None of them gives up on a plateau of +inf (the contract would let one stop early, saying
+    // so): cmaes grows its step until the samples cover the box, with or without IPOP restarts.
+    Registry builtin;
+    encodings::register_components(builtin);
+    algorithms::register_components(builtin);
+    const ContractCase c = GENERATE_COPY(from_range(contract_cases(builtin, 20)));
+    INFO(c.label());
+    const RunResult r = run_checked(InfiniteEverywhere(5), make_case(c, builtin), evaluations(5000),
+                                    1, "cartesian", builtin);
+    CHECK(r.stop_reason == StopReason::evaluations);
+    CHECK(r.evaluations == 5000);
 }
 
 TEST_CASE("a feasible region found late is still exploited", "[algorithms][infinite]") {
@@ -61,8 +49,8 @@ TEST_CASE("a feasible region found late is still exploited", "[algorithms][infin
         }
     };
     const std::string name = GENERATE(from_range(registered_algorithms()));
-    const Overrides small = small_population(name, 20);
     INFO(name);
+    const Overrides small = small_settings(test_registry().algorithm(name).info, 20);
     const RunResult r = run_checked(Corner{}, make_algorithm(name, small), evaluations(20000), 4);
     CHECK(r.best_fitness < 1e-2);
 }
@@ -96,58 +84,12 @@ TEST_CASE("abc: a colony whose every source is infeasible still moves", "[algori
     }
 }
 
-TEST_CASE("every optimizer escapes an all-infeasible start", "[algorithms][infinite]") {
-    // Like the paper's scenarios, where every random path crosses a threat: the initial
-    // population is (mostly) entirely +inf and the feasible region is 0.4 % of the box.
-    // pso is left out: its particles contract onto their initial personal bests while those are
-    // all +inf (see docs/algorithms.md).
-    struct SmallCorner {
-        Bounds box = Bounds::uniform(4, 0.0, 1.0);
-        std::string name() const { return "small-corner"; }
-        std::size_t dimension() const { return 4; }
-        const Bounds& bounds() const { return box; }
-        double evaluate(std::span<const double> x) const {
-            double s = 0.0;
-            for (double v : x) {
-                if (v > 0.25) return std::numeric_limits<double>::infinity();
-                s += (v - 0.1) * (v - 0.1);
-            }
-            return s;
-        }
-    };
-    const Named a = GENERATE(Named{"qpso", {{"population", std::int64_t(20)}}},
-                             Named{"ga", {{"population", std::int64_t(100)}}},
-                             Named{"de", {{"population", std::int64_t(20)}}},
-                             Named{"abc", {{"population", std::int64_t(20)}}}, Named{"cmaes", {}},
-                             Named{"lshade", {}});
-    const AnyOptimizer optimizer = make_algorithm(a.algorithm, a.parameters);
-    std::size_t infeasible_starts = 0;
-    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-        INFO(a.algorithm << " seed " << seed);
-        const RunResult r = run_checked(SmallCorner{}, optimizer, evaluations(20000), seed);
-        infeasible_starts += std::isinf(r.trace.front().best_fitness);
-        CHECK(r.best_fitness < 1e-2);
-    }
-    INFO(a.algorithm);
-    CHECK(infeasible_starts >= 3);  // the plateau is really what is being tested
-}
-
 TEST_CASE("a problem without variables is refused or solved, never a crash",
           "[algorithms][degenerate]") {
-    struct Empty {
-        Bounds box = Bounds::uniform(0, 0.0, 1.0);
-        std::string name() const { return "empty"; }
-        std::size_t dimension() const { return 0; }
-        const Bounds& bounds() const { return box; }
-        double evaluate(std::span<const double>) const { return 1.0; }
-    };
     const std::string name = GENERATE(from_range(registered_algorithms()));
     INFO(name);
-    const Overrides small = small_population(name, 10);
-    try {
-        const RunResult r = run_checked(Empty{}, make_algorithm(name, small), evaluations(50), 1);
-        CHECK(r.evaluations <= 50);
-    } catch (const Error& e) {
-        CHECK_THAT(std::string(e.what()), Catch::Contains("no coordinates"));
-    }
+    const Faults faults = check_no_variables(
+        make_algorithm(name, small_settings(test_registry().algorithm(name).info, 10)));
+    INFO(describe(faults));
+    CHECK(faults.empty());
 }

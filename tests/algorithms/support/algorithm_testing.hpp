@@ -4,11 +4,13 @@
 
 #include "starling/algorithms/register.hpp"
 #include "starling/encodings/register.hpp"
+#include "starling/plugin_loader.hpp"
 #include "starling/registry.hpp"
 #include "starling/solve.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <string>
@@ -142,6 +144,9 @@ struct ThrowAwayLocalSearch {
     }
 };
 
+// The built-in algorithms, the throw-away one, and the algorithms of every plugin in the
+// directories STARLING_PLUGIN_PATH names: the contract tests run over all of them, e.g.
+//   STARLING_PLUGIN_PATH=build/release/lib/starling/plugins build/release/bin/algorithms_tests
 inline Registry make_test_registry() {
     Registry registry;
     encodings::register_components(registry);
@@ -152,6 +157,9 @@ inline Registry make_test_registry() {
         "cartesian",
         "the tests",
         [](const ParameterSet&, const Registry&) { return AnyOptimizer(ThrowAwayLocalSearch{}); }});
+    for (const std::filesystem::path& directory : plugin_path_from_environment())
+        for (const std::filesystem::path& file : plugin_files_in(directory))
+            load_plugin(file, registry);
     return registry;
 }
 
@@ -168,15 +176,6 @@ inline std::vector<std::string> registered_algorithms(const Registry& registry =
     for (const auto& [name, entry] : registry.algorithms())
         names.push_back(name);
     return names;
-}
-
-// A small population for an algorithm that has one, so that contract runs are many generations
-// long and fast; cmaes and lshade size theirs from the dimension.
-inline Overrides small_population(const std::string& name, std::int64_t size,
-                                  const Registry& registry = test_registry()) {
-    if (name == "cmaes" || name == "lshade") return {};
-    if (!registry.algorithm(name).info.find("population")) return {};
-    return {{"population", size}};
 }
 
 inline AnyOptimizer make_algorithm(const std::string& name, const Overrides& overrides = {},
