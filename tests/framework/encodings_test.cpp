@@ -103,7 +103,7 @@ TEST_CASE("spherical-chain decodes steps from the previous point", "[encodings][
         SphericalChain::Options o;
         o.convention = SphericalChain::Convention::reference;
         SphericalChain chain(EncodingContext{box, anchor}, o);
-        CHECK(chain.repair().find("clamp-chain") != std::string::npos);
+        CHECK(chain.repair_rule().find("clamp-chain") != std::string::npos);
     }
 }
 
@@ -214,4 +214,24 @@ TEST_CASE("hyperspherical decodes about the centre and round-trips", "[encodings
     x = decode(shifted, {1, 0, 0});
     CHECK(x[0] == Approx(2));
     CHECK(x[1] == Approx(1));
+}
+
+TEST_CASE("an encoding written for 0.1.0, with repair() for repair_rule(), still works",
+          "[encodings]") {
+    // The rename is kept compatible for one release (encoding.hpp, docs/writing-a-plugin.md).
+    struct Written010 {
+        Bounds box = Bounds::uniform(2, 0.0, 1.0);
+        std::string name() const { return "written-for-0.1.0"; }
+        const Bounds& genotype_bounds() const { return box; }
+        std::size_t decision_dimension() const { return 2; }
+        std::string repair() const { return "clamp: the old name"; }
+        void decode(std::span<const double> g, std::span<double> x) const {
+            std::copy(g.begin(), g.end(), x.begin());
+        }
+    };
+    static_assert(Encoding<Written010>);
+    const AnyEncoding old = Written010{};
+    CHECK(old.repair_rule() == "clamp: the old name");
+    const AnyEncoding cartesian = Cartesian(EncodingContext{Bounds::uniform(2, 0.0, 1.0), {}});
+    CHECK_FALSE(cartesian.repair_rule().empty());
 }

@@ -75,7 +75,7 @@ class UnitBox {
     std::string name() const { return "test-unit-box"; }
     const Bounds& genotype_bounds() const { return box_; }
     std::size_t decision_dimension() const { return decision_.size(); }
-    std::string repair() const { return "none"; }
+    std::string repair_rule() const { return "none"; }
     void decode(std::span<const double> g, std::span<double> x) const {
         for (std::size_t i = 0; i < g.size(); ++i) {
             const auto ii = Eigen::Index(i);

@@ -5,10 +5,17 @@
 // decision vector (what the problem evaluates). It is built for one problem, from that problem's
 // bounds and, for chained encodings, its anchor (start and goal), and defines its own genotype
 // box. decode() must always produce a decision vector inside the problem's bounds; each
-// encoding documents how it repairs values that would fall outside (repair()).
+// encoding states, in words, how it repairs values that would fall outside (repair_rule()).
 //
-// Required: name(), genotype_bounds(), decision_dimension(), decode(genotype, decision).
-// Optional: encode(decision, genotype), for seeding an optimizer with known solutions.
+// Required: name(), genotype_bounds(), decision_dimension(), repair_rule() (the repair rule as
+// text, e.g. "clamp-chain: ..."), decode(genotype, decision).
+// Optional: encode(decision, genotype), for seeding an optimizer with known solutions and for
+// the problem's own initial distribution (initialization: problem).
+// AnyEncoding::decode_batch() decodes a whole population with one virtual call; it calls the
+// encoding's decode() once per column.
+//
+// In 0.1.0 repair_rule() was called repair(); an encoding that still defines repair() is
+// accepted for one more release (docs/writing-a-plugin.md, "Migrating from 0.1.0").
 
 #include "starling/types.hpp"
 
@@ -27,13 +34,24 @@ struct EncodingContext {
 };
 
 template <class E>
+concept HasRepairRule = requires(const E& e) {
+    { e.repair_rule() } -> std::convertible_to<std::string>;
+};
+
+// The name in 0.1.0, accepted for one more release.
+template <class E>
+concept HasRepair010 = requires(const E& e) {
+    { e.repair() } -> std::convertible_to<std::string>;
+};
+
+template <class E>
 concept Encoding = requires(const E& e, std::span<const double> g, std::span<double> x) {
     { e.name() } -> std::convertible_to<std::string>;
     { e.genotype_bounds() } -> std::convertible_to<const Bounds&>;
     { e.decision_dimension() } -> std::convertible_to<std::size_t>;
-    { e.repair() } -> std::convertible_to<std::string>;
     e.decode(g, x);
-};
+}
+&&(HasRepairRule<E> || HasRepair010<E>);
 
 template <class E>
 concept HasEncode = requires(const E& e, std::span<const double> x, std::span<double> g) {
@@ -60,7 +78,11 @@ class AnyEncoding {
     const Bounds& genotype_bounds() const { return self_->genotype_bounds(); }
     std::size_t genotype_dimension() const { return genotype_bounds().size(); }
     std::size_t decision_dimension() const { return self_->decision_dimension(); }
-    std::string repair() const { return self_->repair(); }
+    // How the encoding keeps decoded values inside the problem's bounds, in words.
+    std::string repair_rule() const { return self_->repair_rule(); }
+    [[deprecated("renamed repair_rule() after 0.1.0")]] std::string repair() const {
+        return repair_rule();
+    }
     void decode(std::span<const double> g, std::span<double> x) const { self_->decode(g, x); }
     // Decodes every column of G into the same column of X. One virtual call per batch.
     void decode_batch(const MatrixView& G, MatrixOut X) const { self_->decode_batch(G, X); }
@@ -81,7 +103,7 @@ class AnyEncoding {
         virtual std::string name() const = 0;
         virtual const Bounds& genotype_bounds() const = 0;
         virtual std::size_t decision_dimension() const = 0;
-        virtual std::string repair() const = 0;
+        virtual std::string repair_rule() const = 0;
         virtual void decode(std::span<const double> g, std::span<double> x) const = 0;
         virtual void decode_batch(const MatrixView& G, MatrixOut X) const = 0;
         virtual bool can_encode() const = 0;
@@ -94,7 +116,12 @@ class AnyEncoding {
         std::string name() const override { return value.name(); }
         const Bounds& genotype_bounds() const override { return value.genotype_bounds(); }
         std::size_t decision_dimension() const override { return value.decision_dimension(); }
-        std::string repair() const override { return value.repair(); }
+        std::string repair_rule() const override {
+            if constexpr (HasRepairRule<E>)
+                return value.repair_rule();
+            else
+                return value.repair();
+        }
         void decode(std::span<const double> g, std::span<double> x) const override {
             value.decode(g, x);
         }

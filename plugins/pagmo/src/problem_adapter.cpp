@@ -90,7 +90,7 @@ std::string StarlingUdp::get_extra_info() const {
         "\tProblem: {} ({} decision values)\n\tEncoding: {} ({} genotype values; "
         "repair: {})\n\tEvaluations: {}\n",
         problem_.name(), problem_.dimension(), encoding_.name(), encoding_.genotype_dimension(),
-        encoding_.repair(), evaluations());
+        encoding_.repair_rule(), evaluations());
 }
 
 std::uint64_t StarlingUdp::evaluations() const {

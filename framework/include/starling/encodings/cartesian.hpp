@@ -12,7 +12,7 @@ class Cartesian {
     std::string name() const { return "cartesian"; }
     const Bounds& genotype_bounds() const { return bounds_; }
     std::size_t decision_dimension() const { return bounds_.size(); }
-    std::string repair() const {
+    std::string repair_rule() const {
         return "none needed: the genotype box is the problem's box and optimizers keep genotypes "
                "inside it";
     }

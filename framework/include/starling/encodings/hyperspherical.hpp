@@ -30,7 +30,7 @@ class Hyperspherical {
     const Bounds& genotype_bounds() const { return genotype_; }
     std::size_t decision_dimension() const { return decision_.size(); }
     const Vector& centre() const { return centre_; }
-    std::string repair() const {
+    std::string repair_rule() const {
         return "clamp: a decoded point outside the problem's box is clamped to it, coordinate by "
                "coordinate";
     }

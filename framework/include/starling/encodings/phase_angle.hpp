@@ -15,7 +15,7 @@ class PhaseAngle {
     std::string name() const { return "phase-angle"; }
     const Bounds& genotype_bounds() const { return genotype_; }
     std::size_t decision_dimension() const { return decision_.size(); }
-    std::string repair() const {
+    std::string repair_rule() const {
         return "none needed: sin maps [-pi/2, pi/2] onto [lo, hi] exactly";
     }
     void decode(std::span<const double> g, std::span<double> x) const;

@@ -54,7 +54,7 @@ class SphericalChain {
     std::size_t points() const { return points_; }
     const Vector& origin() const { return origin_; }
     double azimuth_centre() const { return phi0_; }
-    std::string repair() const {
+    std::string repair_rule() const {
         return "clamp-chain: each coordinate is clamped to the problem's bounds as soon as it is "
                "computed; the next point is built from the clamped point";
     }
