@@ -68,6 +68,9 @@ Abc::Settings::Settings() : Settings(default_parameters({"abc", "", Abc::paramet
 Abc::Settings::Settings(const ParameterSet& p)
     : population(std::size_t(p.integer("population"))), limit(std::size_t(p.integer("limit"))) {}
 
+// One function of about 90 lines, on purpose: Karaboga's cycle (employed bees, onlookers, one
+// scout) reads in the order the random numbers are drawn; the two bee phases share the lambdas
+// `propose` and `select`, and the roulette lives in roulette_weights() above.
 void Abc::optimize(Run& run) const {
     detail::require_coordinates(run, "abc");
     const auto D = Eigen::Index(run.dimension());

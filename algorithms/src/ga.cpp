@@ -164,6 +164,9 @@ Ga::Settings with_operators(Ga::Settings settings, const ParameterSet& p,
 Ga::Ga(const ParameterSet& p, const Registry& registry)
     : Ga(with_operators(Settings(p), p, registry)) {}
 
+// One function of about 80 lines, on purpose: a generation (elites, then tournament selection,
+// crossover and mutation pair by pair, one batch evaluation) reads in the order the random
+// numbers are drawn, and `select` and `mutate` are lambdas over the generation's arrays.
 void Ga::optimize(Run& run) const {
     const auto D = Eigen::Index(run.dimension());
     const std::size_t N = settings_.population;

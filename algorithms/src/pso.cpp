@@ -37,6 +37,10 @@ Pso::Settings::Settings(const ParameterSet& p)
       velocity_fraction(p.real("velocity_fraction")),
       asynchronous(p.text("update") == "asynchronous") {}
 
+// One function of about 80 lines, on purpose: it is the paper's loop (algorithm 1, and the
+// public code's asynchronous variant) read top to bottom, and `move` is a lambda over the
+// swarm's arrays so the hot loop compiles to straight-line code. spso_plus.cpp's Swarm is the
+// same loop with its mechanisms, split into phases.
 void Pso::optimize(Run& run) const {
     const auto D = Eigen::Index(run.dimension());
     const auto M = Eigen::Index(settings_.population);

@@ -1,13 +1,14 @@
 #include "starling/algorithms/spso_plus.hpp"
 
 #include "detail/population.hpp"
-
 #include "detail/run_length.hpp"
+
 #include "starling/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace starling::algorithms {
 
@@ -110,254 +111,324 @@ SpsoPlus::Settings::Settings(const ParameterSet& p)
       local_search_evaluations(std::size_t(p.integer("local_search_evaluations"))),
       local_search_step(p.real("local_search_step")) {}
 
+namespace {
+
+// One run's swarm: the particles, their personal bests, the sub-swarms' and the global best,
+// and the mechanisms that act on them. Each member function is one step of the loop in
+// SpsoPlus::optimize_with_report; they draw their random numbers in the order the loop calls
+// them.
+class Swarm {
+  public:
+    Swarm(Run& run, const SpsoPlus::Settings& settings, SpsoPlus::Report& report);
+
+    // Evaluates the initial population (and its opposite, with opposition) and takes the
+    // personal and global bests from it.
+    void initialize();
+    // Moves every particle once and evaluates it, updating the bests as it goes (asynchronous).
+    void move_and_evaluate();
+    // A (1+1)-ES with the 1/5th success rule on the global best.
+    void local_search();
+    // Everything afresh but the global best's particle (or into an archive).
+    void restart();
+    // The inertia for the next iteration, and the merge of the sub-swarms when it is due.
+    void next_inertia_and_merge();
+    const Fitness& global_best() const { return global_f_; }
+    // The run's answer: the global best, or the archive's when a restart left a better one.
+    Fitness best_ever() const { return archive_f_ < global_f_ ? archive_f_ : global_f_; }
+
+  private:
+    // Evaluates through the run, counting the evaluations in `counter`.
+    template <class Evaluate>
+    void count(std::uint64_t& counter, Evaluate&& evaluate) {
+        const std::uint64_t before = run_.evaluations();
+        evaluate();
+        counter += run_.evaluations() - before;
+    }
+    void keep_best_of_opposites();
+    void recompute_swarm_bests();
+    Eigen::Index neighbourhood_best(Eigen::Index i) const;
+    double segment_fraction() const;
+    void move(Eigen::Index i);
+    // A particle's new personal best: also its sub-swarm's and the global one if better.
+    void improve(Eigen::Index i, const Fitness& fi);
+
+    Run& run_;
+    const SpsoPlus::Settings& settings_;
+    SpsoPlus::Report& report_;
+    const Eigen::Index D_, M_, K_;  // dimension, particles, sub-swarms (at most one per particle)
+    const Bounds& box_;
+    Random& rng_;
+    const Vector range_, vmax_;
+    const Eigen::Index grid_;  // the von Neumann grid's row length
+    Matrix X_, V_;
+    std::vector<Fitness> f_;
+    Matrix P_;  // personal bests
+    std::vector<Fitness> pf_;
+    Eigen::Index owner_ = 0;  // the particle that holds the global best
+    Vector global_;
+    Fitness global_f_;
+    Matrix S_;  // each sub-swarm's best, until the merge
+    std::vector<Fitness> sf_;
+    bool merged_;
+    std::optional<detail::RunLength> length_;  // from the end of the initial population
+    double segment_start_ = 0.0;               // run fraction at the last restart
+    double w_;
+    double step_;  // the local search's step
+    Vector candidate_;
+    Matrix fresh_;
+    Vector archive_;  // the best of the swarms that restarts have left behind
+    Fitness archive_f_ = Run::worst();
+};
+
+Swarm::Swarm(Run& run, const SpsoPlus::Settings& settings, SpsoPlus::Report& report)
+    : run_(run),
+      settings_(settings),
+      report_(report),
+      D_(Eigen::Index(run.dimension())),
+      M_(Eigen::Index(settings.population)),
+      K_(std::min(Eigen::Index(settings.swarms), M_)),
+      box_(run.bounds()),
+      rng_(run.random()),
+      range_(box_.upper - box_.lower),
+      vmax_(settings.velocity_fraction * range_),
+      grid_(std::max<Eigen::Index>(1, Eigen::Index(std::lround(std::sqrt(double(M_)))))),
+      X_(D_, M_),
+      V_(Matrix::Zero(D_, M_)),
+      f_(std::size_t(M_), Run::worst()),
+      S_(D_, K_),
+      sf_(std::size_t(K_), Run::worst()),
+      merged_(K_ == 1),
+      w_(settings.inertia),
+      step_(settings.local_search_step),
+      candidate_(D_),
+      fresh_(D_, M_) {}
+
+void Swarm::initialize() {
+    run_.initialize(X_);
+    count(report_.swarm_evaluations, [&] { run_.evaluate(X_, f_); });
+    if (settings_.opposition) keep_best_of_opposites();
+    P_ = X_;
+    pf_ = f_;
+    owner_ = detail::best_index(std::span<const Fitness>(pf_));
+    global_ = P_.col(owner_);
+    global_f_ = pf_[std::size_t(owner_)];
+    archive_ = global_;
+    recompute_swarm_bests();
+    length_.emplace(run_, 100000);
+}
+
+void Swarm::keep_best_of_opposites() {
+    Matrix O(D_, M_);
+    for (Eigen::Index i = 0; i < M_; ++i)
+        O.col(i) = box_.lower + box_.upper - X_.col(i);
+    std::vector<Fitness> fo(std::size_t(M_), Run::worst());
+    count(report_.swarm_evaluations, [&] { run_.evaluate(O, fo); });
+    // The best M of the 2M: rank the union, ties by index (originals first).
+    std::vector<Fitness> all(f_);
+    all.insert(all.end(), fo.begin(), fo.end());
+    std::vector<std::size_t> order;
+    detail::rank_by_fitness(std::span<const Fitness>(all), order);
+    Matrix chosen(D_, M_);
+    std::vector<Fitness> chosen_f(static_cast<std::size_t>(M_), Run::worst());
+    for (Eigen::Index i = 0; i < M_; ++i) {
+        const std::size_t k = order[std::size_t(i)];
+        chosen.col(i) = k < std::size_t(M_) ? X_.col(Eigen::Index(k)) : O.col(Eigen::Index(k) - M_);
+        chosen_f[std::size_t(i)] = all[k];
+    }
+    X_ = std::move(chosen);
+    f_ = std::move(chosen_f);
+}
+
+void Swarm::recompute_swarm_bests() {
+    std::fill(sf_.begin(), sf_.end(), Run::worst());
+    for (Eigen::Index i = 0; i < M_; ++i) {
+        const auto s = std::size_t(i % K_);
+        if (sf_[s] == Run::worst() || pf_[std::size_t(i)] < sf_[s]) {
+            sf_[s] = pf_[std::size_t(i)];
+            S_.col(Eigen::Index(s)) = P_.col(i);
+        }
+    }
+}
+
+Eigen::Index Swarm::neighbourhood_best(Eigen::Index i) const {
+    auto better = [&](Eigen::Index a, Eigen::Index b) {
+        return pf_[std::size_t(b)] < pf_[std::size_t(a)] ? b : a;
+    };
+    Eigen::Index best = i;
+    best = better(best, (i + M_ - 1) % M_);
+    best = better(best, (i + 1) % M_);
+    if (settings_.topology == SpsoPlus::Topology::von_neumann) {
+        best = better(best, (i + M_ - grid_ % M_) % M_);
+        best = better(best, (i + grid_) % M_);
+    }
+    return best;
+}
+
+double Swarm::segment_fraction() const {
+    const double f_run = length_->fraction(run_);
+    return segment_start_ < 1.0
+               ? std::clamp((f_run - segment_start_) / (1.0 - segment_start_), 0.0, 1.0)
+               : 1.0;
+}
+
+void Swarm::next_inertia_and_merge() {
+    if (settings_.inertia_schedule == SpsoPlus::Inertia::damped)
+        w_ *= settings_.inertia_damping;
+    else
+        w_ = settings_.inertia + (settings_.inertia_end - settings_.inertia) * segment_fraction();
+    if (!merged_ && segment_fraction() >= settings_.merge_at) merged_ = true;
+}
+
+void Swarm::move(Eigen::Index i) {
+    const bool global_topology = settings_.topology == SpsoPlus::Topology::global;
+    const Eigen::Index n = global_topology ? Eigen::Index(-1) : neighbourhood_best(i);
+    for (Eigen::Index d = 0; d < D_; ++d) {
+        const double r1 = rng_.uniform();
+        const double r2 = rng_.uniform();
+        const double social = global_topology ? (merged_ ? global_[d] : S_(d, i % K_)) : P_(d, n);
+        double v = w_ * V_(d, i) + settings_.c1 * r1 * (P_(d, i) - X_(d, i)) +
+                   settings_.c2 * r2 * (social - X_(d, i));
+        v = std::clamp(v, -vmax_[d], vmax_[d]);
+        double x = X_(d, i) + v;
+        if (x < box_.lower[d] || x > box_.upper[d]) {
+            v = -v;  // velocity mirroring, as pso
+            x = std::clamp(x, box_.lower[d], box_.upper[d]);
+        }
+        V_(d, i) = v;
+        X_(d, i) = x;
+    }
+}
+
+void Swarm::improve(Eigen::Index i, const Fitness& fi) {
+    pf_[std::size_t(i)] = fi;
+    P_.col(i) = X_.col(i);
+    const auto s = std::size_t(i % K_);
+    if (fi < sf_[s]) {
+        sf_[s] = fi;
+        S_.col(Eigen::Index(s)) = X_.col(i);
+    }
+    if (fi < global_f_) {
+        global_f_ = fi;
+        global_ = X_.col(i);
+        owner_ = i;
+    }
+}
+
+void Swarm::move_and_evaluate() {
+    for (Eigen::Index i = 0; i < M_ && run_.remaining_evaluations() > 0; ++i) {
+        move(i);
+        Fitness fi;
+        count(report_.swarm_evaluations,
+              [&] { fi = run_.evaluate_one(column(MatrixView(X_), i)); });
+        if (fi < pf_[std::size_t(i)]) improve(i, fi);
+    }
+}
+
+void Swarm::local_search() {
+    if (!global_f_.informative()) return;  // nothing to climb: every solution so far ties at +inf
+    const double up = std::exp(1.0 / 3.0), down = std::exp(-1.0 / 12.0);
+    for (std::size_t k = 0; k < settings_.local_search_evaluations; ++k) {
+        if (run_.remaining_evaluations() == 0) return;
+        for (Eigen::Index d = 0; d < D_; ++d)
+            candidate_[d] = std::clamp(global_[d] + step_ * range_[d] * rng_.normal(),
+                                       box_.lower[d], box_.upper[d]);
+        Fitness fc;
+        count(report_.local_search_evaluations, [&] {
+            fc = run_.evaluate_one(std::span<const double>(candidate_.data(), std::size_t(D_)));
+        });
+        if (fc < global_f_) {
+            global_ = candidate_;
+            global_f_ = fc;
+            P_.col(owner_) = candidate_;
+            pf_[std::size_t(owner_)] = fc;
+            const auto s = std::size_t(owner_ % K_);
+            if (fc < sf_[s]) {
+                sf_[s] = fc;
+                S_.col(Eigen::Index(s)) = candidate_;
+            }
+            ++report_.local_search_successes;
+            step_ = std::min(step_ * up, 0.5);
+        } else {
+            step_ = std::max(step_ * down, 1e-12);
+        }
+    }
+}
+
+void Swarm::restart() {
+    run_.initialize(fresh_);
+    if (!settings_.restart_keeps_best) {
+        if (global_f_ < archive_f_ || archive_f_ == Run::worst()) {
+            archive_ = global_;
+            archive_f_ = global_f_;
+        }
+        X_ = fresh_;
+        V_.setZero();
+        count(report_.swarm_evaluations, [&] { run_.evaluate(X_, f_); });
+        P_ = X_;
+        pf_ = f_;
+        owner_ = detail::best_index(std::span<const Fitness>(pf_));
+        global_ = P_.col(owner_);
+        global_f_ = pf_[std::size_t(owner_)];
+    } else {
+        for (Eigen::Index i = 0; i < M_; ++i)
+            if (i != owner_) X_.col(i) = fresh_.col(i);
+        X_.col(owner_) = global_;
+        V_.setZero();
+        const Fitness kept = global_f_;
+        count(report_.swarm_evaluations, [&] { run_.evaluate(X_, f_); });
+        f_[std::size_t(owner_)] = kept;  // the same genotype re-evaluated: keep the verdict
+        P_ = X_;
+        pf_ = f_;
+        const Eigen::Index g = detail::best_index(std::span<const Fitness>(pf_));
+        if (pf_[std::size_t(g)] < global_f_) {
+            owner_ = g;
+            global_ = P_.col(g);
+            global_f_ = pf_[std::size_t(g)];
+        }
+    }
+    w_ = settings_.inertia;
+    segment_start_ = length_->fraction(run_);
+    recompute_swarm_bests();
+    merged_ = K_ == 1;
+    step_ = settings_.local_search_step;
+    ++report_.restarts;
+}
+
+}  // namespace
+
 SpsoPlus::Report SpsoPlus::optimize_with_report(Run& run) const {
     detail::require_coordinates(run, "spso-plus");
-    const auto D = Eigen::Index(run.dimension());
-    const auto M = Eigen::Index(settings_.population);
-    const Bounds& box = run.bounds();
-    Random& rng = run.random();
-    const Vector range = box.upper - box.lower;
-    const Vector vmax = settings_.velocity_fraction * range;
     Report report;
-
-    auto count = [&](std::uint64_t& counter, auto&& evaluate) {
-        const std::uint64_t before = run.evaluations();
-        evaluate();
-        counter += run.evaluations() - before;
-    };
-
-    // --- the initial population (and its opposite) ---
-    Matrix X(D, M), V = Matrix::Zero(D, M);
-    std::vector<Fitness> f(std::size_t(M), Run::worst());
-    run.initialize(X);
-    count(report.swarm_evaluations, [&] { run.evaluate(X, f); });
-    if (settings_.opposition) {
-        Matrix O(D, M);
-        for (Eigen::Index i = 0; i < M; ++i)
-            O.col(i) = box.lower + box.upper - X.col(i);
-        std::vector<Fitness> fo(std::size_t(M), Run::worst());
-        count(report.swarm_evaluations, [&] { run.evaluate(O, fo); });
-        // The best M of the 2M: rank the union, ties by index (originals first).
-        std::vector<Fitness> all(f);
-        all.insert(all.end(), fo.begin(), fo.end());
-        std::vector<std::size_t> order;
-        detail::rank_by_fitness(std::span<const Fitness>(all), order);
-        Matrix chosen(D, M);
-        std::vector<Fitness> chosen_f(static_cast<std::size_t>(M), Run::worst());
-        for (Eigen::Index i = 0; i < M; ++i) {
-            const std::size_t k = order[std::size_t(i)];
-            chosen.col(i) =
-                k < std::size_t(M) ? X.col(Eigen::Index(k)) : O.col(Eigen::Index(k) - M);
-            chosen_f[std::size_t(i)] = all[k];
-        }
-        X = std::move(chosen);
-        f = std::move(chosen_f);
-    }
-
-    Matrix P = X;  // personal bests
-    std::vector<Fitness> pf = f;
-    Eigen::Index owner = detail::best_index(std::span<const Fitness>(pf));  // holds the global best
-    Vector global = P.col(owner);
-    Fitness global_f = pf[std::size_t(owner)];
+    Swarm swarm(run, settings_, report);
+    swarm.initialize();
     run.end_initialization();
 
-    // --- sub-swarms: each one's best, until the merge ---
-    const auto K = std::min(Eigen::Index(settings_.swarms), M);  // at most one per particle
-    Matrix S(D, K);
-    std::vector<Fitness> sf(std::size_t(K), Run::worst());
-    bool merged = K == 1;
-    auto recompute_swarm_bests = [&] {
-        std::fill(sf.begin(), sf.end(), Run::worst());
-        for (Eigen::Index i = 0; i < M; ++i) {
-            const auto s = std::size_t(i % K);
-            if (sf[s] == Run::worst() || pf[std::size_t(i)] < sf[s]) {
-                sf[s] = pf[std::size_t(i)];
-                S.col(Eigen::Index(s)) = P.col(i);
-            }
-        }
-    };
-    recompute_swarm_bests();
-
-    // --- neighbourhoods ---
-    const Eigen::Index grid =
-        std::max<Eigen::Index>(1, Eigen::Index(std::lround(std::sqrt(double(M)))));
-    auto neighbourhood_best = [&](Eigen::Index i) -> Eigen::Index {
-        auto better = [&](Eigen::Index a, Eigen::Index b) {
-            return pf[std::size_t(b)] < pf[std::size_t(a)] ? b : a;
-        };
-        Eigen::Index best = i;
-        best = better(best, (i + M - 1) % M);
-        best = better(best, (i + 1) % M);
-        if (settings_.topology == Topology::von_neumann) {
-            best = better(best, (i + M - grid % M) % M);
-            best = better(best, (i + grid) % M);
-        }
-        return best;
-    };
-
-    // --- inertia schedule ---
-    detail::RunLength length(run, 100000);
-    double segment_start = 0.0;  // run fraction at the last restart
-    double w = settings_.inertia;
-    auto segment_fraction = [&] {
-        const double f_run = length.fraction(run);
-        return segment_start < 1.0
-                   ? std::clamp((f_run - segment_start) / (1.0 - segment_start), 0.0, 1.0)
-                   : 1.0;
-    };
-    auto next_inertia = [&] {
-        if (settings_.inertia_schedule == Inertia::damped) {
-            w *= settings_.inertia_damping;
-            return;
-        }
-        w = settings_.inertia + (settings_.inertia_end - settings_.inertia) * segment_fraction();
-    };
-
-    // --- one particle's move ---
-    auto move = [&](Eigen::Index i) {
-        const bool global_topology = settings_.topology == Topology::global;
-        const Eigen::Index n = global_topology ? Eigen::Index(-1) : neighbourhood_best(i);
-        for (Eigen::Index d = 0; d < D; ++d) {
-            const double r1 = rng.uniform();
-            const double r2 = rng.uniform();
-            const double social = global_topology ? (merged ? global[d] : S(d, i % K)) : P(d, n);
-            double v = w * V(d, i) + settings_.c1 * r1 * (P(d, i) - X(d, i)) +
-                       settings_.c2 * r2 * (social - X(d, i));
-            v = std::clamp(v, -vmax[d], vmax[d]);
-            double x = X(d, i) + v;
-            if (x < box.lower[d] || x > box.upper[d]) {
-                v = -v;  // velocity mirroring, as pso
-                x = std::clamp(x, box.lower[d], box.upper[d]);
-            }
-            V(d, i) = v;
-            X(d, i) = x;
-        }
-    };
-
-    // --- the local search: a (1+1)-ES with the 1/5th success rule on the global best ---
-    double step = settings_.local_search_step;
-    Vector candidate(D);
-    auto local_search = [&] {
-        if (!global_f.informative())
-            return;  // nothing to climb: every solution so far ties at +inf
-        const double up = std::exp(1.0 / 3.0), down = std::exp(-1.0 / 12.0);
-        for (std::size_t k = 0; k < settings_.local_search_evaluations; ++k) {
-            if (run.remaining_evaluations() == 0) return;
-            for (Eigen::Index d = 0; d < D; ++d)
-                candidate[d] = std::clamp(global[d] + step * range[d] * rng.normal(), box.lower[d],
-                                          box.upper[d]);
-            Fitness fc;
-            count(report.local_search_evaluations, [&] {
-                fc = run.evaluate_one(std::span<const double>(candidate.data(), std::size_t(D)));
-            });
-            if (fc < global_f) {
-                global = candidate;
-                global_f = fc;
-                P.col(owner) = candidate;
-                pf[std::size_t(owner)] = fc;
-                const auto s = std::size_t(owner % K);
-                if (fc < sf[s]) {
-                    sf[s] = fc;
-                    S.col(Eigen::Index(s)) = candidate;
-                }
-                ++report.local_search_successes;
-                step = std::min(step * up, 0.5);
-            } else {
-                step = std::max(step * down, 1e-12);
-            }
-        }
-    };
-
-    // --- re-diversification: everything afresh but the global best's particle ---
-    Matrix fresh(D, M);
-    Vector archive = global;  // the best of the swarms that restarts have left behind
-    Fitness archive_f = Run::worst();
-    auto restart = [&] {
-        run.initialize(fresh);
-        if (!settings_.restart_keeps_best) {
-            if (global_f < archive_f || archive_f == Run::worst()) {
-                archive = global;
-                archive_f = global_f;
-            }
-            X = fresh;
-            V.setZero();
-            count(report.swarm_evaluations, [&] { run.evaluate(X, f); });
-            P = X;
-            pf = f;
-            owner = detail::best_index(std::span<const Fitness>(pf));
-            global = P.col(owner);
-            global_f = pf[std::size_t(owner)];
-        } else {
-            for (Eigen::Index i = 0; i < M; ++i)
-                if (i != owner) X.col(i) = fresh.col(i);
-            X.col(owner) = global;
-            V.setZero();
-            const Fitness kept = global_f;
-            count(report.swarm_evaluations, [&] { run.evaluate(X, f); });
-            f[std::size_t(owner)] = kept;  // the same genotype re-evaluated: keep the verdict
-            P = X;
-            pf = f;
-            const Eigen::Index g = detail::best_index(std::span<const Fitness>(pf));
-            if (pf[std::size_t(g)] < global_f) {
-                owner = g;
-                global = P.col(g);
-                global_f = pf[std::size_t(g)];
-            }
-        }
-        w = settings_.inertia;
-        segment_start = length.fraction(run);
-        recompute_swarm_bests();
-        merged = K == 1;
-        step = settings_.local_search_step;
-        ++report.restarts;
-    };
-
-    Fitness reference = global_f;  // the stagnation test's reference
+    Fitness reference = swarm.global_best();  // the stagnation test's reference
     std::size_t stagnant = 0;
     std::uint64_t iteration = 0;
     while (!run.should_stop()) {
-        for (Eigen::Index i = 0; i < M && run.remaining_evaluations() > 0; ++i) {
-            move(i);
-            Fitness fi;
-            count(report.swarm_evaluations,
-                  [&] { fi = run.evaluate_one(column(MatrixView(X), i)); });
-            if (fi < pf[std::size_t(i)]) {
-                pf[std::size_t(i)] = fi;
-                P.col(i) = X.col(i);
-                const auto s = std::size_t(i % K);
-                if (fi < sf[s]) {
-                    sf[s] = fi;
-                    S.col(Eigen::Index(s)) = X.col(i);
-                }
-                if (fi < global_f) {
-                    global_f = fi;
-                    global = X.col(i);
-                    owner = i;
-                }
-            }
-        }
+        swarm.move_and_evaluate();
         ++iteration;
         if (settings_.local_search_every > 0 && iteration % settings_.local_search_every == 0)
-            local_search();
+            swarm.local_search();
 
-        if (improved_enough(global_f, reference, settings_.restart_tolerance)) {
-            reference = global_f;
+        if (improved_enough(swarm.global_best(), reference, settings_.restart_tolerance)) {
+            reference = swarm.global_best();
             stagnant = 0;
         } else {
             ++stagnant;
         }
-        next_inertia();
-        if (!merged && segment_fraction() >= settings_.merge_at) merged = true;
+        swarm.next_inertia_and_merge();
         if (settings_.restart_after > 0 && stagnant >= settings_.restart_after &&
             run.remaining_evaluations() >
-                std::uint64_t(settings_.restart_after) * std::uint64_t(M)) {
-            restart();
-            reference = global_f;
+                std::uint64_t(settings_.restart_after) * std::uint64_t(settings_.population)) {
+            swarm.restart();
+            reference = swarm.global_best();
             stagnant = 0;
         }
         run.end_iteration();
     }
-    report.global_best = archive_f < global_f ? archive_f : global_f;
+    report.global_best = swarm.best_ever();
     return report;
 }
 
