@@ -7,10 +7,11 @@
 //     ends at error 7e-5 (shifted or not); we ask for 1e-3.
 //   PSO and SPSO with the constriction settings (w = 0.7298, c1 = c2 = 1.49618, no damping;
 //     Clerc & Kennedy 2002), 50 particles, 20,000 evaluations: PSO ends below 1e-15 for 100
-//     seeds out of 100. SPSO on the shifted sphere (shift_seed 1) ends below 1e-3 in 75 runs of
-//     200; the others stall where a step's best azimuth lies across the genotype's cut at +-pi
-//     (the free chain's azimuth box is [-pi, pi]). So we ask that the best of 20 runs ends below
-//     1e-3 (the chance that all 20 fail is 0.625^20 < 1e-4).
+//     seeds out of 100. SPSO on the shifted sphere (shift_seed 1) ends below 1e-3 in 185 runs of
+//     200 (the free chain's azimuth box is [-2 pi, 2 pi], so no direction lies on its edge:
+//     encodings/spherical_chain.hpp); the other 15 stop at one of two other points, errors
+//     357.1 and 523.4. So we ask that the best of 20 runs ends below 1e-3 and that at least 12
+//     of the 20 do (the chance of fewer is 6e-6 at that rate).
 
 #include "starling/algorithms/pso.hpp"
 #include "starling/encodings/register.hpp"
@@ -130,6 +131,7 @@ TEST_CASE("SPSO (spherical-chain) reaches the shifted sphere's optimum in the be
     }
     INFO("runs below 1e-3: " << successes << " of 20");
     CHECK(best < 1e-3);
+    CHECK(successes >= 12);
 }
 
 TEST_CASE("the same seed gives identical runs, a different seed different ones") {

@@ -54,7 +54,9 @@ class Run {
     // columns are not evaluated and get the worst fitness. Returns how many were evaluated.
     std::size_t evaluate(const MatrixView& G, std::span<Fitness> f);
     // One genotype; the worst fitness without evaluating when the budget is spent. Prefer
-    // batches: this makes one virtual call per evaluation.
+    // batches: this makes for one genotype the two virtual calls (decode_batch on the encoding,
+    // evaluate_batch or evaluate_constrained_batch on the problem) that evaluate() makes for a
+    // whole population.
     Fitness evaluate_one(std::span<const double> g);
     // The scalar forms (see scalar_fitness()).
     std::size_t evaluate(const MatrixView& G, std::span<double> f);
