@@ -78,10 +78,11 @@ struct LeavesTheBox {
 
 template <class O>
 void add_broken(Registry& registry, const std::string& name) {
-    registry.add(AlgorithmEntry{{name, "deliberately broken, for the tests", {}},
-                                "cartesian",
-                                "the tests",
-                                [](const ParameterSet&, const Registry&) { return AnyOptimizer(O{}); }});
+    registry.add(
+        AlgorithmEntry{{name, "deliberately broken, for the tests", {}},
+                       "cartesian",
+                       "the tests",
+                       [](const ParameterSet&, const Registry&) { return AnyOptimizer(O{}); }});
 }
 
 // The built-ins and the broken ones side by side, as a plugin's would be.

@@ -133,8 +133,8 @@ Faults check_budget_exact(const AnyOptimizer& optimizer) {
             if (r.evaluations > 1234) faults.push_back(text(r.evaluations, " evaluations > 1234"));
         } else {
             if (r.stop_reason != StopReason::evaluations)
-                faults.push_back(text("stop reason ", to_string(r.stop_reason),
-                                      ", not evaluations"));
+                faults.push_back(
+                    text("stop reason ", to_string(r.stop_reason), ", not evaluations"));
             if (r.evaluations != 1234)
                 faults.push_back(text(r.evaluations, " evaluations of a budget of 1234"));
         }
@@ -191,10 +191,9 @@ Faults check_deterministic(const AnyOptimizer& optimizer) {
         const RunResult again = run_checked(problem, optimizer, evaluations(2000), 42);
         const RunResult other = run_checked(problem, optimizer, evaluations(2000), 43);
         // Bit-identical, not approximately.
-        if (first.best_fitness != again.best_fitness ||
-            first.best_genotype != again.best_genotype)
-            faults.push_back(text("seed 42 twice: best ", first.best_fitness, ", then ",
-                                  again.best_fitness));
+        if (first.best_fitness != again.best_fitness || first.best_genotype != again.best_genotype)
+            faults.push_back(
+                text("seed 42 twice: best ", first.best_fitness, ", then ", again.best_fitness));
         if (first.trace.size() != again.trace.size()) {
             faults.push_back("seed 42 twice: traces of different lengths");
         } else {
@@ -237,10 +236,10 @@ Faults check_infinite_everywhere(const AnyOptimizer& optimizer) {
         const AnyProblem problem = InfiniteEverywhere(5);
         const RunResult budget = run_checked(problem, optimizer, evaluations(2345), 1);
         // An optimizer that cannot go on may say so and end early (stop reason "optimizer").
-        const bool ended = budget.stop_reason == StopReason::optimizer
-                               ? budget.evaluations <= 2345
-                               : budget.evaluations == 2345 &&
-                                     budget.stop_reason == StopReason::evaluations;
+        const bool ended =
+            budget.stop_reason == StopReason::optimizer
+                ? budget.evaluations <= 2345
+                : budget.evaluations == 2345 && budget.stop_reason == StopReason::evaluations;
         if (!ended)
             faults.push_back(text("budget 2345: ", budget.evaluations, " evaluations, stop reason ",
                                   to_string(budget.stop_reason)));
