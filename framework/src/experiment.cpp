@@ -168,6 +168,96 @@ Experiment load_experiment(const std::filesystem::path& file, const Registry& re
     return parse_experiment(yaml::load_file(file), file, registry);
 }
 
+namespace {
+
+// One entry of `problems:`: its registered name, label, termination and parameters.
+ProblemSetup parse_problem_setup(const YAML::Node& node, const ConfigLocation& where,
+                                 const Registry& registry) {
+    ProblemSetup setup;
+    setup.name = component_name(node, where);
+    const ProblemEntry& entry =
+        find_component(registry.problems(), setup.name, "problem", where.child("name"));
+    std::map<std::string, ParameterValue> given;
+    if (node.IsMap()) {
+        given = read_parameters(node, entry.info, {"name", "label", "termination"}, where);
+        if (node["label"]) setup.label = scalar(node["label"], where.child("label"));
+        if (node["termination"])
+            setup.termination = parse_termination(node["termination"], where.child("termination"));
+    }
+    setup.parameters = resolve_parameters(entry.info, given, where);
+    if (setup.label.empty())
+        setup.label = entry.default_label ? entry.default_label(setup.parameters) : setup.name;
+    return setup;
+}
+
+// The run settings given for the whole experiment (constraints, penalty_weight,
+// initialization): they apply to every algorithm whose entry does not set them.
+std::map<std::string, ParameterValue> experiment_run_settings(const YAML::Node& root,
+                                                              const ConfigLocation& top) {
+    const ComponentInfo run_info{"the experiment", "", run_parameters(RunDefaults{})};
+    std::map<std::string, ParameterValue> settings;
+    for (const std::string& key : run_parameter_names())
+        if (root[key])
+            settings[key] = parameter_from_yaml(*run_info.find(key), root[key], top.child(key));
+    return settings;
+}
+
+// One entry of `algorithms:`: its registered name, label, termination (the experiment's unless
+// it has its own), parameters (with the experiment's run settings where it sets none), and its
+// encoding (the name's default unless it chooses one) with the encoding's parameters.
+AlgorithmSetup parse_algorithm_setup(const YAML::Node& node, const ConfigLocation& where,
+                                     const Registry& registry,
+                                     const Termination& experiment_termination,
+                                     const std::map<std::string, ParameterValue>& run_settings) {
+    AlgorithmSetup setup;
+    setup.name = component_name(node, where);
+    const AlgorithmEntry& entry =
+        find_component(registry.algorithms(), setup.name, "algorithm", where.child("name"));
+    std::map<std::string, ParameterValue> given;
+    setup.encoding = entry.default_encoding;
+    std::map<std::string, ParameterValue> encoding_given;
+    const EncodingEntry* encoding_entry = nullptr;
+    setup.termination = experiment_termination;
+    if (node.IsMap()) {
+        given =
+            read_parameters(node, entry.info, {"name", "label", "encoding", "termination"}, where);
+        if (node["label"]) setup.label = scalar(node["label"], where.child("label"));
+        if (node["termination"]) {
+            setup.termination = parse_termination(node["termination"], where.child("termination"));
+            setup.own_termination = true;
+        }
+        if (node["encoding"]) {
+            const auto ew = where.child("encoding");
+            setup.encoding = component_name(node["encoding"], ew);
+            encoding_entry = &find_component(registry.encodings(), setup.encoding, "encoding",
+                                             node["encoding"].IsMap() ? ew.child("name") : ew);
+            if (node["encoding"].IsMap())
+                encoding_given =
+                    read_parameters(node["encoding"], encoding_entry->info, {"name"}, ew);
+        }
+    }
+    if (!encoding_entry)
+        encoding_entry = &find_component(registry.encodings(), setup.encoding, "encoding",
+                                         where.child("encoding"));
+    for (const auto& [key, value] : run_settings)
+        given.emplace(key, value);
+    setup.parameters = resolve_parameters(entry.info, given, where);
+    setup.encoding_parameters =
+        resolve_parameters(encoding_entry->info, encoding_given, where.child("encoding"));
+    if (setup.label.empty()) setup.label = setup.name;
+    return setup;
+}
+
+// A non-empty YAML list under `key`, or the error that names it.
+YAML::Node non_empty_list(const YAML::Node& root, const std::string& key, const std::string& what,
+                          const ConfigLocation& at) {
+    if (!root[key] || !root[key].IsSequence() || root[key].size() == 0)
+        throw ConfigError(at, "expected a non-empty list of " + what);
+    return root[key];
+}
+
+}  // namespace
+
 Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path& file,
                             const Registry& registry) {
     const ConfigLocation top{file.string(), ""};
@@ -191,86 +281,22 @@ Experiment parse_experiment(const YAML::Node& root, const std::filesystem::path&
     if (root["plugins"]) e.plugins = read_experiment_plugins(file);
 
     const auto problems_at = top.child("problems");
-    if (!root["problems"] || !root["problems"].IsSequence() || root["problems"].size() == 0)
-        throw ConfigError(problems_at, "expected a non-empty list of problems");
+    const YAML::Node problems = non_empty_list(root, "problems", "problems", problems_at);
     std::vector<std::string> labels;
-    for (std::size_t i = 0; i < root["problems"].size(); ++i) {
-        const YAML::Node node = root["problems"][i];
-        const auto where = problems_at.index(i);
-        ProblemSetup setup;
-        setup.name = component_name(node, where);
-        const ProblemEntry& entry =
-            find_component(registry.problems(), setup.name, "problem", where.child("name"));
-        std::map<std::string, ParameterValue> given;
-        if (node.IsMap()) {
-            given = read_parameters(node, entry.info, {"name", "label", "termination"}, where);
-            if (node["label"]) setup.label = scalar(node["label"], where.child("label"));
-            if (node["termination"])
-                setup.termination =
-                    parse_termination(node["termination"], where.child("termination"));
-        }
-        setup.parameters = resolve_parameters(entry.info, given, where);
-        if (setup.label.empty())
-            setup.label = entry.default_label ? entry.default_label(setup.parameters) : setup.name;
-        labels.push_back(setup.label);
-        e.problems.push_back(std::move(setup));
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+        e.problems.push_back(parse_problem_setup(problems[i], problems_at.index(i), registry));
+        labels.push_back(e.problems.back().label);
     }
     ensure_unique_labels(labels, "problems", top);
 
     const auto algorithms_at = top.child("algorithms");
-    if (!root["algorithms"] || !root["algorithms"].IsSequence() || root["algorithms"].size() == 0)
-        throw ConfigError(algorithms_at, "expected a non-empty list of algorithms");
+    const YAML::Node algorithms = non_empty_list(root, "algorithms", "algorithms", algorithms_at);
     labels.clear();
-    // The run settings given for the whole experiment (constraints, penalty_weight,
-    // initialization) apply to every algorithm whose entry does not set them.
-    const ComponentInfo run_info{"the experiment", "", run_parameters(RunDefaults{})};
-    std::map<std::string, ParameterValue> experiment_run_settings;
-    for (const std::string& key : run_parameter_names())
-        if (root[key])
-            experiment_run_settings[key] =
-                parameter_from_yaml(*run_info.find(key), root[key], top.child(key));
-    for (std::size_t i = 0; i < root["algorithms"].size(); ++i) {
-        const YAML::Node node = root["algorithms"][i];
-        const auto where = algorithms_at.index(i);
-        AlgorithmSetup setup;
-        setup.name = component_name(node, where);
-        const AlgorithmEntry& entry =
-            find_component(registry.algorithms(), setup.name, "algorithm", where.child("name"));
-        std::map<std::string, ParameterValue> given;
-        setup.encoding = entry.default_encoding;
-        std::map<std::string, ParameterValue> encoding_given;
-        const EncodingEntry* encoding_entry = nullptr;
-        setup.termination = e.termination;
-        if (node.IsMap()) {
-            given = read_parameters(node, entry.info, {"name", "label", "encoding", "termination"},
-                                    where);
-            if (node["label"]) setup.label = scalar(node["label"], where.child("label"));
-            if (node["termination"]) {
-                setup.termination =
-                    parse_termination(node["termination"], where.child("termination"));
-                setup.own_termination = true;
-            }
-            if (node["encoding"]) {
-                const auto ew = where.child("encoding");
-                setup.encoding = component_name(node["encoding"], ew);
-                encoding_entry = &find_component(registry.encodings(), setup.encoding, "encoding",
-                                                 node["encoding"].IsMap() ? ew.child("name") : ew);
-                if (node["encoding"].IsMap())
-                    encoding_given =
-                        read_parameters(node["encoding"], encoding_entry->info, {"name"}, ew);
-            }
-        }
-        if (!encoding_entry)
-            encoding_entry = &find_component(registry.encodings(), setup.encoding, "encoding",
-                                             where.child("encoding"));
-        for (const auto& [key, value] : experiment_run_settings)
-            given.emplace(key, value);
-        setup.parameters = resolve_parameters(entry.info, given, where);
-        setup.encoding_parameters =
-            resolve_parameters(encoding_entry->info, encoding_given, where.child("encoding"));
-        if (setup.label.empty()) setup.label = setup.name;
-        labels.push_back(setup.label);
-        e.algorithms.push_back(std::move(setup));
+    const auto run_settings = experiment_run_settings(root, top);
+    for (std::size_t i = 0; i < algorithms.size(); ++i) {
+        e.algorithms.push_back(parse_algorithm_setup(algorithms[i], algorithms_at.index(i),
+                                                     registry, e.termination, run_settings));
+        labels.push_back(e.algorithms.back().label);
     }
     ensure_unique_labels(labels, "algorithms", top);
     // The run matrix is expanded in memory (and each run is a line of runs.jsonl).

@@ -103,9 +103,9 @@ std::string list_some(const std::vector<std::size_t>& indices) {
     return text;
 }
 
-}  // namespace
-
-MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& output) {
+// Refuses an output directory a merge may not write: one of the shards, not a directory, being
+// written by a job, or not empty.
+void check_merge_output(const std::vector<fs::path>& inputs, const fs::path& output) {
     if (inputs.empty()) throw Error("nothing to merge: give the shards' directories");
     for (const auto& dir : inputs)
         if (fs::exists(output) && fs::exists(dir) && fs::equivalent(dir, output))
@@ -119,15 +119,14 @@ MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& o
     if (fs::exists(output) && !fs::is_empty(output))
         throw Error(fmt::format("{} already exists and is not empty; merge into a new directory",
                                 output.string()));
+}
 
-    std::vector<ShardInput> shards;
-    for (const auto& dir : inputs)
-        shards.push_back(read_shard(dir));
-
-    // One experiment, one shard count, every shard once.
+// One experiment, one shard count, every shard once; returns the warnings (another starling
+// version wrote a shard).
+std::vector<std::string> check_shards_agree(const std::vector<ShardInput>& shards) {
     const ShardInput& first = shards.front();
     const json experiment = results::comparable_experiment(first.manifest["experiment"]);
-    MergeOutcome outcome;
+    std::vector<std::string> warnings;
     std::map<std::size_t, const ShardInput*> by_index;
     for (const ShardInput& in : shards) {
         const json other = results::comparable_experiment(in.manifest["experiment"]);
@@ -147,10 +146,9 @@ MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& o
             throw Error(fmt::format("{} and {} are both shard {}", it->second->dir.string(),
                                     in.dir.string(), in.shard.describe()));
         if (in.manifest["starling"] != first.manifest["starling"])
-            outcome.warnings.push_back(
-                fmt::format("{} was written by starling {} and {} by starling {}",
-                            first.dir.string(), first.manifest["starling"].dump(), in.dir.string(),
-                            in.manifest["starling"].dump()));
+            warnings.push_back(fmt::format("{} was written by starling {} and {} by starling {}",
+                                           first.dir.string(), first.manifest["starling"].dump(),
+                                           in.dir.string(), in.manifest["starling"].dump()));
     }
     std::vector<std::string> missing;
     for (std::size_t i = 1; i <= first.shard.count; ++i)
@@ -159,13 +157,22 @@ MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& o
         throw Error(fmt::format("shard{} {} {} missing: give every shard's directory",
                                 missing.size() > 1 ? "s" : "", fmt::join(missing, ", "),
                                 missing.size() > 1 ? "are" : "is"));
+    return warnings;
+}
 
-    // Every run of the matrix exactly once, in its own shard.
+// Every shard's records, with their lines as written.
+struct MergedRuns {
+    std::vector<json> records;
+    std::vector<std::string> lines;
+};
+
+// Every run of the matrix exactly once, in its own shard.
+MergedRuns collect_runs(const std::vector<ShardInput>& shards) {
+    const ShardInput& first = shards.front();
     const std::vector<Expected> matrix =
         matrix_of(first.manifest["experiment"], first.dir / "manifest.json");
     std::vector<const ShardInput*> owner(matrix.size(), nullptr);
-    std::vector<json> records;
-    std::vector<std::string> lines;
+    MergedRuns runs;
     for (const ShardInput& in : shards) {
         const fs::path jsonl = in.dir / "runs.jsonl";
         for (std::size_t i = 0; i < in.runs.records.size(); ++i) {
@@ -188,8 +195,8 @@ MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& o
                 throw Error(fmt::format("{}: run {} is not in shard {}", jsonl.string(), index,
                                         in.shard.describe()));
             owner[index] = &in;
-            records.push_back(r);
-            lines.push_back(in.runs.lines[i]);
+            runs.records.push_back(r);
+            runs.lines.push_back(in.runs.lines[i]);
         }
     }
     for (const ShardInput& in : shards) {
@@ -202,13 +209,13 @@ MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& o
                                     in.shard.size(matrix.size()), list_some(lacking),
                                     resume_hint(in)));
     }
-    const fs::path problems = first.dir / "problems";
-    if (!fs::is_directory(problems))
-        throw Error(fmt::format("{} has no problems/ directory", first.dir.string()));
+    return runs;
+}
 
-    // The merged manifest: the first shard's, without "shard", from the first start to the last
-    // finish, with the most threads a shard used.
-    json manifest = first.manifest;
+// The merged manifest: the first shard's, without "shard", from the first start to the last
+// finish, with the most threads a shard used.
+json merged_manifest(const std::vector<ShardInput>& shards) {
+    json manifest = shards.front().manifest;
     manifest.erase("shard");
     for (const ShardInput& in : shards) {
         const auto text = [](const json& j) { return j.is_string() ? j.get<std::string>() : ""; };
@@ -220,6 +227,23 @@ MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& o
             manifest["threads"] = in.manifest["threads"];
     }
     if (!manifest["finished"].is_string()) manifest["finished"] = utc_now();
+    return manifest;
+}
+
+}  // namespace
+
+MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& output) {
+    check_merge_output(inputs, output);
+    std::vector<ShardInput> shards;
+    for (const auto& dir : inputs)
+        shards.push_back(read_shard(dir));
+    MergeOutcome outcome;
+    outcome.warnings = check_shards_agree(shards);
+    const MergedRuns runs = collect_runs(shards);
+    const fs::path problems = shards.front().dir / "problems";
+    if (!fs::is_directory(problems))
+        throw Error(fmt::format("{} has no problems/ directory", shards.front().dir.string()));
+    const json manifest = merged_manifest(shards);
 
     // Written only now that every check has passed.
     fs::create_directories(output);
@@ -229,11 +253,11 @@ MergeOutcome merge_shards(const std::vector<fs::path>& inputs, const fs::path& o
         if (entry.is_regular_file())
             fs::copy_file(entry.path(), output / "problems" / entry.path().filename(),
                           fs::copy_options::overwrite_existing);
-    write_file_durably(output / "runs.jsonl", jsonl_in_index_order(records, lines));
-    results::write_file_atomically(output / "runs.csv", results::csv_from_records(records));
+    write_file_durably(output / "runs.jsonl", jsonl_in_index_order(runs.records, runs.lines));
+    results::write_file_atomically(output / "runs.csv", results::csv_from_records(runs.records));
     results::write_file_atomically(output / "manifest.json", manifest.dump(2) + "\n");
     outcome.shards = shards.size();
-    outcome.runs = records.size();
+    outcome.runs = runs.records.size();
     return outcome;
 }
 

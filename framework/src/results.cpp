@@ -404,6 +404,9 @@ std::size_t ResultSet::algorithm_index(const std::string& label) const {
                             directory.string(), fmt::format("{}", fmt::join(algorithms, ", "))));
 }
 
+// About 95 lines, left whole for now: issue 13 moves the reader out of results.cpp (item 2) and
+// gives experiment.cpp and results.cpp one metric parser (item 4); the known optima and the
+// record loop become the reader's own functions then, rather than being split twice.
 ResultSet read_results(const std::filesystem::path& directory, const ReadOptions& options) {
     ResultSet set;
     set.directory = directory;

@@ -172,11 +172,12 @@ std::string jsonl_in_index_order(const std::vector<json>& records,
     return text;
 }
 
-ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir, bool resume,
-                                   const std::optional<Shard>& shard)
-    : matrix_(matrix), dir_(dir), shard_(shard) {
-    const Experiment& experiment = matrix.experiment();
-    const std::vector<RunSpec>& specs = matrix.specs();
+namespace {
+
+// Refuses a directory this run may not write into: not a directory, another job writing it,
+// results there without --resume, or something that is not a results directory. Returns
+// whether the run starts it afresh (empty, or killed before its manifest was written).
+bool check_writable(const fs::path& dir, bool resume) {
     if (fs::exists(dir) && !fs::is_directory(dir))
         throw Error(fmt::format("{} exists and is not a directory", dir.string()));
     // A job writing here is named before anything else is said or done.
@@ -198,46 +199,62 @@ ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir,
             fmt::format("cannot resume {}: it is not empty and has no manifest.json, so "
                         "it is not a starling results directory",
                         dir.string()));
-    fs::create_directories(dir);
-    lock_ = std::make_unique<DirectoryLock>(dir);
+    return fresh;
+}
 
-    if (!fresh) {
-        const json before_manifest = results::read_json_file(manifest_path);
-        if (!before_manifest.contains("experiment") ||
-            before_manifest.value("format", 0) != results::format_version)
-            throw Error(fmt::format("cannot resume {}: manifest.json is not of format {}",
-                                    dir.string(), results::format_version));
-        const json before = results::comparable_experiment(before_manifest["experiment"]);
-        const json now = results::comparable_experiment(to_json(experiment));
-        if (before != now)
-            throw Error(fmt::format(
-                "cannot resume {}: it holds another experiment (they differ at {}); run the "
-                "experiment it was started with ({}), or write to a new directory",
-                dir.string(), first_difference(before, now),
-                before_manifest["experiment"].value("file", std::string("unknown file"))));
-        std::optional<Shard> before_shard;
-        try {
-            if (before_manifest.contains("shard"))
-                before_shard = shard_from_json(before_manifest["shard"]);
-        } catch (const Error& e) {
-            throw Error(fmt::format("{}: {}", manifest_path.string(), e.what()));
-        }
-        if (before_shard != shard)
-            throw Error(
-                fmt::format("cannot resume {}: it holds {}, not {}; resume it with {}",
-                            dir.string(), shard_text(before_shard), shard_text(shard),
-                            before_shard ? "--shard " + before_shard->describe() : "no --shard"));
-        started_ = before_manifest.value("started", std::string());
+// Refuses to resume a directory that holds another experiment, or another shard of this one.
+// Returns when the directory was started.
+std::string check_resumable(const fs::path& dir, const Experiment& experiment,
+                            const std::optional<Shard>& shard) {
+    const auto manifest_path = dir / "manifest.json";
+    const json before_manifest = results::read_json_file(manifest_path);
+    if (!before_manifest.contains("experiment") ||
+        before_manifest.value("format", 0) != results::format_version)
+        throw Error(fmt::format("cannot resume {}: manifest.json is not of format {}", dir.string(),
+                                results::format_version));
+    const json before = results::comparable_experiment(before_manifest["experiment"]);
+    const json now = results::comparable_experiment(to_json(experiment));
+    if (before != now)
+        throw Error(fmt::format(
+            "cannot resume {}: it holds another experiment (they differ at {}); run the "
+            "experiment it was started with ({}), or write to a new directory",
+            dir.string(), first_difference(before, now),
+            before_manifest["experiment"].value("file", std::string("unknown file"))));
+    std::optional<Shard> before_shard;
+    try {
+        if (before_manifest.contains("shard"))
+            before_shard = shard_from_json(before_manifest["shard"]);
+    } catch (const Error& e) {
+        throw Error(fmt::format("{}: {}", manifest_path.string(), e.what()));
     }
+    if (before_shard != shard)
+        throw Error(
+            fmt::format("cannot resume {}: it holds {}, not {}; resume it with {}", dir.string(),
+                        shard_text(before_shard), shard_text(shard),
+                        before_shard ? "--shard " + before_shard->describe() : "no --shard"));
+    return before_manifest.value("started", std::string());
+}
 
-    // The finished runs, checked against the matrix; a torn last line is cut off the file so
-    // that appending continues after the last whole line. The lock is held already, so no
-    // other job appends between the reading and the writing.
+// The runs runs.jsonl holds, checked against the matrix (each a run of it, in the shard, once).
+struct FinishedRuns {
+    std::vector<char> finished;  // by run index
+    std::size_t count = 0;
+    bool torn = false;  // a torn last line was cut off
+};
+
+// Reads runs.jsonl; a torn last line is cut off the file so that appending continues after
+// the last whole line. The caller holds the lock, so no other job appends between the reading
+// and the writing.
+FinishedRuns read_finished_runs(const fs::path& dir, const RunMatrix& matrix,
+                                const std::optional<Shard>& shard) {
+    const Experiment& experiment = matrix.experiment();
+    const std::vector<RunSpec>& specs = matrix.specs();
     const auto jsonl = dir / "runs.jsonl";
     results::JsonlContents contents = results::read_jsonl(jsonl);
-    torn_ = contents.torn_tail;
+    FinishedRuns runs;
+    runs.torn = contents.torn_tail;
     if (contents.torn_tail) fs::resize_file(jsonl, contents.valid_bytes);
-    std::vector<char> finished(specs.size(), 0);
+    runs.finished.assign(specs.size(), 0);
     for (const json& r : contents.records) {
         const auto index = r.value("index", std::uint64_t(specs.size()));
         const bool matches =
@@ -257,42 +274,49 @@ ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir,
                 fmt::format("cannot resume {}: runs.jsonl has run {}, which is not "
                             "in shard {}",
                             dir.string(), index, shard->describe()));
-        if (finished[index]++)
+        if (runs.finished[index]++)
             throw Error(fmt::format("cannot resume {}: runs.jsonl holds run index {} twice",
                                     dir.string(), index));
     }
-    done_before_ = contents.records.size();
-    for (const RunSpec& s : specs)
-        if (!finished[s.index] && (!shard || shard->contains(s.index))) pending_.push_back(s);
+    runs.count = contents.records.size();
+    return runs;
+}
 
-    // What an MPI session that was stopped had in progress (its rank 0 keeps ranks.json).
+// What an MPI session that was stopped had in progress (its rank 0 keeps ranks.json), as a
+// sentence ("" for nothing); ranks.json is removed.
+std::string runs_left_by_stopped_session(const fs::path& dir, const RunMatrix& matrix,
+                                         const std::vector<char>& finished) {
+    const std::vector<RunSpec>& specs = matrix.specs();
     const auto ranks_path = dir / ranks_file_name;
-    if (fs::exists(ranks_path)) {
-        json ranks;
-        try {
-            ranks = results::read_json_file(ranks_path);
-        } catch (const Error&) {
-        }
-        std::vector<std::string> lost;
-        if (ranks.is_object() && ranks["ranks"].is_array())
-            for (const json& rank : ranks["ranks"])
-                for (const json& run : rank.value("runs", json::array())) {
-                    if (!run.is_number_unsigned()) continue;
-                    const auto index = run.get<std::size_t>();
-                    if (index >= specs.size() || finished[index]) continue;
-                    lost.push_back(
-                        fmt::format("{} on rank {} ({}, pid {})", matrix.describe(specs[index]),
-                                    rank.value("rank", -1), rank.value("host", std::string("?")),
-                                    rank.value("pid", 0)));
-                }
-        if (!lost.empty())
-            interrupted_ = fmt::format(
-                "the session started {} stopped with {} run(s) in progress, done again now: {}",
-                ranks.value("started", std::string("?")), lost.size(), fmt::join(lost, "; "));
-        fs::remove(ranks_path);
+    if (!fs::exists(ranks_path)) return "";
+    json ranks;
+    try {
+        ranks = results::read_json_file(ranks_path);
+    } catch (const Error&) {
     }
+    std::vector<std::string> lost;
+    if (ranks.is_object() && ranks["ranks"].is_array())
+        for (const json& rank : ranks["ranks"])
+            for (const json& run : rank.value("runs", json::array())) {
+                if (!run.is_number_unsigned()) continue;
+                const auto index = run.get<std::size_t>();
+                if (index >= specs.size() || finished[index]) continue;
+                lost.push_back(fmt::format("{} on rank {} ({}, pid {})",
+                                           matrix.describe(specs[index]), rank.value("rank", -1),
+                                           rank.value("host", std::string("?")),
+                                           rank.value("pid", 0)));
+            }
+    std::string text;
+    if (!lost.empty())
+        text = fmt::format(
+            "the session started {} stopped with {} run(s) in progress, done again now: {}",
+            ranks.value("started", std::string("?")), lost.size(), fmt::join(lost, "; "));
+    fs::remove(ranks_path);
+    return text;
+}
 
-    appender_ = std::make_unique<results::JsonlAppender>(jsonl);
+void write_problem_files(const fs::path& dir, const RunMatrix& matrix) {
+    const Experiment& experiment = matrix.experiment();
     fs::create_directories(dir / "problems");
     for (std::size_t p = 0; p < experiment.problems.size(); ++p)
         results::write_file_atomically(
@@ -300,6 +324,27 @@ ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir,
             results::problem_description(experiment.problems[p], matrix.prototype(p))
                     .dump(2, ' ', false, json::error_handler_t::replace) +
                 "\n");
+}
+
+}  // namespace
+
+ResultsDirectory::ResultsDirectory(const RunMatrix& matrix, const fs::path& dir, bool resume,
+                                   const std::optional<Shard>& shard)
+    : matrix_(matrix), dir_(dir), shard_(shard) {
+    const bool fresh = check_writable(dir, resume);
+    fs::create_directories(dir);
+    lock_ = std::make_unique<DirectoryLock>(dir);
+    if (!fresh) started_ = check_resumable(dir, matrix.experiment(), shard);
+
+    const FinishedRuns runs = read_finished_runs(dir, matrix, shard);
+    torn_ = runs.torn;
+    done_before_ = runs.count;
+    for (const RunSpec& s : matrix.specs())
+        if (!runs.finished[s.index] && (!shard || shard->contains(s.index))) pending_.push_back(s);
+    interrupted_ = runs_left_by_stopped_session(dir, matrix, runs.finished);
+
+    appender_ = std::make_unique<results::JsonlAppender>(dir / "runs.jsonl");
+    write_problem_files(dir, matrix);
     if (started_.empty()) started_ = utc_now();
 }
 

@@ -181,6 +181,10 @@ std::vector<double> average_ranks(std::span<const double> values) {
     return ranks;
 }
 
+// About 65 lines, kept whole: the test as the textbook states it, in order (differences, zeros
+// dropped, signed ranks with ties averaged, then the exact distribution for small n without
+// ties, or the normal approximation with its tie and continuity corrections), each step a few
+// lines.
 TestResult wilcoxon_signed_rank(std::span<const double> reference, std::span<const double> other,
                                 double alpha) {
     require_pairs(reference, other, "Wilcoxon signed-rank test");
@@ -248,6 +252,53 @@ TestResult wilcoxon_signed_rank(std::span<const double> reference, std::span<con
     return r;
 }
 
+namespace {
+
+// sum of t (t^2 - 1) over the groups of t tied ranks in one problem's row (the Friedman
+// statistic's correction for ties).
+double tie_sum(std::vector<double> ranks) {
+    std::sort(ranks.begin(), ranks.end());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < ranks.size();) {
+        std::size_t j = i;
+        while (j + 1 < ranks.size() && ranks[j + 1] == ranks[i])
+            ++j;
+        const double t = double(j - i + 1);
+        sum += t * (t * t - 1.0);
+        i = j + 1;
+    }
+    return sum;
+}
+
+// Holm's step-down procedure for the k - 1 comparisons with the control, the algorithm of the
+// best average rank (Demsar 2006, 3.2.2), by p-value.
+std::vector<HolmComparison> holm_against_best(const FriedmanResult& f, double alpha) {
+    const double N = double(f.problems), k = double(f.algorithms);
+    const double standard_error = std::sqrt(k * (k + 1.0) / (6.0 * N));
+    std::vector<HolmComparison> holm;
+    for (std::size_t j = 0; j < f.algorithms; ++j) {
+        if (j == f.best) continue;
+        HolmComparison c;
+        c.algorithm = j;
+        c.z = (f.average_ranks[j] - f.average_ranks[f.best]) / standard_error;
+        c.p_value = two_sided_normal(c.z);
+        holm.push_back(c);
+    }
+    std::stable_sort(
+        holm.begin(), holm.end(),
+        [](const HolmComparison& a, const HolmComparison& b) { return a.p_value < b.p_value; });
+    const double m = double(holm.size());
+    double running = 0.0;
+    for (std::size_t i = 0; i < holm.size(); ++i) {
+        running = std::max(running, std::min(1.0, (m - double(i)) * holm[i].p_value));
+        holm[i].adjusted_p = running;
+        holm[i].rejected = running < alpha;
+    }
+    return holm;
+}
+
+}  // namespace
+
 FriedmanResult friedman_test(const std::vector<std::vector<double>>& values, double alpha) {
     FriedmanResult f;
     f.problems = values.size();
@@ -268,16 +319,7 @@ FriedmanResult friedman_test(const std::vector<std::vector<double>>& values, dou
         const std::vector<double> ranks = average_ranks(row);
         for (std::size_t j = 0; j < f.algorithms; ++j)
             rank_sums[j] += ranks[j];
-        std::vector<double> sorted = ranks;
-        std::sort(sorted.begin(), sorted.end());
-        for (std::size_t i = 0; i < sorted.size();) {
-            std::size_t j = i;
-            while (j + 1 < sorted.size() && sorted[j + 1] == sorted[i])
-                ++j;
-            const double t = double(j - i + 1);
-            tie_term += t * (t * t - 1.0);
-            i = j + 1;
-        }
+        tie_term += tie_sum(ranks);
     }
     for (std::size_t j = 0; j < f.algorithms; ++j)
         f.average_ranks[j] = rank_sums[j] / N;
@@ -308,26 +350,7 @@ FriedmanResult friedman_test(const std::vector<std::vector<double>>& values, dou
         f.iman_davenport_p = boost::math::cdf(boost::math::complement(F, f.iman_davenport));
     }
 
-    // Holm's step-down procedure for the k - 1 comparisons with the control (Demsar 2006, 3.2.2).
-    const double standard_error = std::sqrt(k * (k + 1.0) / (6.0 * N));
-    for (std::size_t j = 0; j < f.algorithms; ++j) {
-        if (j == f.best) continue;
-        HolmComparison c;
-        c.algorithm = j;
-        c.z = (f.average_ranks[j] - f.average_ranks[f.best]) / standard_error;
-        c.p_value = two_sided_normal(c.z);
-        f.holm.push_back(c);
-    }
-    std::stable_sort(
-        f.holm.begin(), f.holm.end(),
-        [](const HolmComparison& a, const HolmComparison& b) { return a.p_value < b.p_value; });
-    const double m = double(f.holm.size());
-    double running = 0.0;
-    for (std::size_t i = 0; i < f.holm.size(); ++i) {
-        running = std::max(running, std::min(1.0, (m - double(i)) * f.holm[i].p_value));
-        f.holm[i].adjusted_p = running;
-        f.holm[i].rejected = running < alpha;
-    }
+    f.holm = holm_against_best(f, alpha);
     return f;
 }
 

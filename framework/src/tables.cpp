@@ -145,7 +145,10 @@ std::string format_number(double value, const std::optional<int>& decimals) {
     return fmt::format("{:.{}f}", value, digits);
 }
 
-std::string paper_table(const Analysis& a, const TableOptions& options) {
+namespace {
+
+// The paper table's header: a Mean, Std and test column for each algorithm.
+std::string paper_table_head(const Analysis& a, const TableOptions& options) {
     const TableFormat f = options.format;
     std::string out;
     const std::size_t k = a.algorithms.size();
@@ -175,6 +178,15 @@ std::string paper_table(const Analysis& a, const TableOptions& options) {
         out += row(head, f);
         if (f == TableFormat::markdown) out += markdown_rule(align);
     }
+    return out;
+}
+
+}  // namespace
+
+std::string paper_table(const Analysis& a, const TableOptions& options) {
+    const TableFormat f = options.format;
+    const std::size_t k = a.algorithms.size();
+    std::string out = paper_table_head(a, options);
     for (std::size_t p = 0; p < a.problems.size(); ++p) {
         double best = std::numeric_limits<double>::infinity();
         bool any = false;
