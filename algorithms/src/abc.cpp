@@ -2,6 +2,8 @@
 
 #include "detail/population.hpp"
 
+#include "starling/registry.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -61,9 +63,14 @@ Abc::Abc(Settings settings) : settings_(settings) {
     if (settings_.population < 2) throw Error("abc: population must be at least 2");
 }
 
-Abc::Abc(const ParameterSet& p)
-    : Abc(Settings{std::size_t(p.integer("population")), std::size_t(p.integer("limit"))}) {}
+Abc::Settings::Settings() : Settings(default_parameters({"abc", "", Abc::parameters()})) {}
 
+Abc::Settings::Settings(const ParameterSet& p)
+    : population(std::size_t(p.integer("population"))), limit(std::size_t(p.integer("limit"))) {}
+
+// One function of about 90 lines, on purpose: Karaboga's cycle (employed bees, onlookers, one
+// scout) reads in the order the random numbers are drawn; the two bee phases share the lambdas
+// `propose` and `select`, and the roulette lives in roulette_weights() above.
 void Abc::optimize(Run& run) const {
     detail::require_coordinates(run, "abc");
     const auto D = Eigen::Index(run.dimension());
