@@ -90,7 +90,8 @@ install(DIRECTORY framework/include/ algorithms/include/ problems/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/framework/include/starling/version_config.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/starling)
-install(TARGETS starling_framework starling_algorithms starling_problems starling_path_planning
+install(TARGETS starling_core starling_experiment starling_analysis starling_framework
+                starling_algorithms starling_problems starling_path_planning
                 starling_warnings
         EXPORT starlingTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,61 +1,84 @@
-# framework: concepts, run machinery, registry, configuration, encodings. Knows no algorithm,
-# problem or plugin.
+# framework: knows no algorithm, problem or plugin. Three layers, three libraries, each
+# including only the layers above it (docs/architecture.md):
+#   starling_core        concepts, Run, constraint rules, random source, termination, observers,
+#                        parameters, registry, plugin loading, encodings
+#   starling_experiment  experiment YAML, run matrix, runner (threads, shards, MPI ranks), results
+#                        writer and reader, merging
+#   starling_analysis    statistics (Boost.Math) and tables
+# starling::framework is all three, for plugins and the executable.
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 configure_file(src/version_config.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/starling/version_config.hpp @ONLY)
 
 # Shared, so that the executable and every plugin it loads use one framework.
-add_library(starling_framework SHARED
-  src/types.cpp
-  src/error.cpp
-  src/random.cpp
-  src/termination.cpp
-  src/parameters.cpp
-  src/registry.cpp
-  src/encoding.cpp
-  src/constraints.cpp
-  src/problem.cpp
-  src/run_settings.cpp
-  src/run.cpp
-  src/solve.cpp
-  src/memory_limits.cpp
-  src/plugin_loader.cpp
-  src/yaml_reading.cpp
-  src/metric.cpp
-  src/experiment.cpp
-  src/runner.cpp
-  src/run_matrix.cpp
-  src/results_directory.cpp
-  src/shard.cpp
-  src/merge.cpp
-  src/mpi_environment.cpp
-  src/progress.cpp
-  src/results.cpp
-  src/statistics.cpp
-  src/analysis.cpp
-  src/tables.cpp
-  src/encodings/cartesian.cpp
-  src/encodings/phase_angle.cpp
-  src/encodings/spherical_chain.cpp
-  src/encodings/hyperspherical.cpp
-  src/encodings/register.cpp
+add_library(starling_core SHARED
+  src/core/types.cpp
+  src/core/error.cpp
+  src/core/random.cpp
+  src/core/termination.cpp
+  src/core/parameters.cpp
+  src/core/registry.cpp
+  src/core/encoding.cpp
+  src/core/constraints.cpp
+  src/core/problem.cpp
+  src/core/run_settings.cpp
+  src/core/run.cpp
+  src/core/solve.cpp
+  src/core/memory_limits.cpp
+  src/core/plugin_loader.cpp
+  src/core/encodings/cartesian.cpp
+  src/core/encodings/phase_angle.cpp
+  src/core/encodings/spherical_chain.cpp
+  src/core/encodings/hyperspherical.cpp
+  src/core/encodings/register.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
-add_library(starling::framework ALIAS starling_framework)
-target_include_directories(starling_framework PUBLIC
+target_include_directories(starling_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(starling_framework
+target_link_libraries(starling_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt yaml-cpp Threads::Threads
   PRIVATE starling_warnings ${CMAKE_DL_LIBS})
-set_target_properties(starling_framework PROPERTIES
-  EXPORT_NAME framework
-  OUTPUT_NAME starling_framework
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
-  VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_compile_features(starling_framework PUBLIC cxx_std_20)
+target_compile_features(starling_core PUBLIC cxx_std_20)
+
+add_library(starling_experiment SHARED
+  src/experiment/yaml_reading.cpp
+  src/experiment/metric.cpp
+  src/experiment/experiment.cpp
+  src/experiment/runner.cpp
+  src/experiment/run_matrix.cpp
+  src/experiment/results_directory.cpp
+  src/experiment/shard.cpp
+  src/experiment/merge.cpp
+  src/experiment/mpi_environment.cpp
+  src/experiment/progress.cpp
+  src/experiment/results.cpp
+)
+target_link_libraries(starling_experiment PUBLIC starling_core PRIVATE starling_warnings)
+
+add_library(starling_analysis SHARED
+  src/analysis/statistics.cpp
+  src/analysis/analysis.cpp
+  src/analysis/tables.cpp
+)
+target_link_libraries(starling_analysis PUBLIC starling_experiment PRIVATE starling_warnings)
+
+foreach(layer core experiment analysis)
+  set_target_properties(starling_${layer} PROPERTIES
+    EXPORT_NAME ${layer}
+    OUTPUT_NAME starling_${layer}
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  add_library(starling::${layer} ALIAS starling_${layer})
+endforeach()
+
+add_library(starling_framework INTERFACE)
+target_link_libraries(starling_framework INTERFACE starling_core starling_experiment
+                                                   starling_analysis)
+set_target_properties(starling_framework PROPERTIES EXPORT_NAME framework)
+add_library(starling::framework ALIAS starling_framework)
 
 # The MPI runner, in its own library so that nothing else includes mpi.h; built when MPI is
 # found (STARLING_WITH_MPI, on by default), never required.

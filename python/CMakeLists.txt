@@ -50,7 +50,7 @@ pybind11_add_module(starling_python MODULE NO_EXTRAS
 )
 target_link_libraries(starling_python PRIVATE
   starling::framework starling::algorithms starling::problems starling_warnings)
-# From the installed package folder to the prefix's library folder (libstarling_framework).
+# From the installed package folder to the prefix's library folder (libstarling_core and the others).
 # GNUInstallDirs is included here too: the top level includes it after this folder, and on a
 # first configure CMAKE_INSTALL_LIBDIR would still be empty.
 include(GNUInstallDirs)

@@ -2,7 +2,7 @@
 
 #include "detail/population.hpp"
 
-#include "starling/registry.hpp"
+#include "starling/core/registry.hpp"
 
 #include <cmath>
 #include <limits>

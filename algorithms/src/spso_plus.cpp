@@ -3,7 +3,7 @@
 #include "detail/population.hpp"
 #include "detail/run_length.hpp"
 
-#include "starling/registry.hpp"
+#include "starling/core/registry.hpp"
 
 #include <algorithm>
 #include <cmath>

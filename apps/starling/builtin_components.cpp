@@ -1,7 +1,7 @@
 #include "commands.hpp"
 
 #include "starling/algorithms/register.hpp"
-#include "starling/encodings/register.hpp"
+#include "starling/core/encodings/register.hpp"
 #include "starling/problems/register.hpp"
 
 namespace starling::cli {

@@ -1,7 +1,7 @@
 #include "commands.hpp"
 
-#include "starling/parameters.hpp"
-#include "starling/registry.hpp"
+#include "starling/core/parameters.hpp"
+#include "starling/core/registry.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

@@ -1,6 +1,6 @@
 #include "commands.hpp"
 
-#include "starling/merge.hpp"
+#include "starling/experiment/merge.hpp"
 
 #include <fmt/format.h>
 #include <boost/program_options.hpp>

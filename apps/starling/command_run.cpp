@@ -2,10 +2,10 @@
 #include "run_arguments.hpp"
 #include "stop_signals.hpp"
 
-#include "starling/analysis.hpp"
-#include "starling/mpi_environment.hpp"
-#include "starling/runner.hpp"
-#include "starling/tables.hpp"
+#include "starling/analysis/analysis.hpp"
+#include "starling/analysis/tables.hpp"
+#include "starling/experiment/mpi_environment.hpp"
+#include "starling/experiment/runner.hpp"
 
 #include <fmt/format.h>
 #include <boost/program_options.hpp>

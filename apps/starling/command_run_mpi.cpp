@@ -6,7 +6,7 @@
 #include "run_arguments.hpp"
 #include "stop_signals.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 #include "starling/mpi_runner.hpp"
 #include "starling/mpi_session.hpp"
 

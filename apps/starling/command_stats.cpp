@@ -1,8 +1,8 @@
 #include "commands.hpp"
 
-#include "starling/analysis.hpp"
-#include "starling/error.hpp"
-#include "starling/tables.hpp"
+#include "starling/analysis/analysis.hpp"
+#include "starling/analysis/tables.hpp"
+#include "starling/core/error.hpp"
 
 #include <fmt/format.h>
 #include <boost/program_options.hpp>

@@ -1,7 +1,7 @@
 #pragma once
 // The subcommands built into `starling`. Plugins add more through the registry.
 
-#include "starling/registry.hpp"
+#include "starling/core/registry.hpp"
 
 #include <string>
 #include <vector>

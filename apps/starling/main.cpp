@@ -2,9 +2,9 @@
 
 #include "commands.hpp"
 
-#include "starling/error.hpp"
-#include "starling/plugin_loader.hpp"
-#include "starling/version.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/plugin_loader.hpp"
+#include "starling/core/version.hpp"
 #ifdef STARLING_HAVE_MPI
 #include "starling/mpi_session.hpp"
 #endif

@@ -2,7 +2,7 @@
 // The options of `starling run`, read once and shared by the one-machine run (command_run.cpp)
 // and the run under mpirun (command_run_mpi.cpp).
 
-#include "starling/runner.hpp"
+#include "starling/experiment/runner.hpp"
 
 #include <filesystem>
 #include <optional>

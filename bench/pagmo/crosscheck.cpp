@@ -16,12 +16,12 @@
 // problems as they are registered; a pair whose algorithm is missing is reported and skipped.
 
 #include "starling/algorithms/register.hpp"
-#include "starling/encodings/register.hpp"
+#include "starling/analysis/statistics.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/core/random.hpp"
+#include "starling/core/solve.hpp"
 #include "starling/pagmo/register.hpp"
 #include "starling/problems/register.hpp"
-#include "starling/random.hpp"
-#include "starling/solve.hpp"
-#include "starling/statistics.hpp"
 
 #include <fmt/format.h>
 

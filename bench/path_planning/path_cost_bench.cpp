@@ -10,10 +10,10 @@
 // infeasible early paths and converged late ones is the one a run sees.
 
 #include "starling/algorithms/pso.hpp"
-#include "starling/encodings/register.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/core/registry.hpp"
+#include "starling/core/solve.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
-#include "starling/registry.hpp"
-#include "starling/solve.hpp"
 
 #include <benchmark/benchmark.h>
 

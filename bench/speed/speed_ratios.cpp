@@ -14,10 +14,10 @@
 // With repetitions, the ratios use the medians.
 
 #include "starling/algorithms/register.hpp"
-#include "starling/encodings/register.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/core/registry.hpp"
+#include "starling/core/solve.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
-#include "starling/registry.hpp"
-#include "starling/solve.hpp"
 #if defined(STARLING_SPEED_WITH_PAGMO)
 #include "starling/pagmo/register.hpp"
 #endif

@@ -53,8 +53,8 @@ void plan_across(const std::filesystem::path& dem, const Terrain& t, const char*
     const UavPathProblem problem = make_uav_path_problem(scenario);
     const PathModel& m = problem.model();
     std::vector<double> x;
-    for (std::size_t k = 1; k <= m.points(); ++k) {
-        const double f = double(k) / double(m.points() + 1);
+    for (std::size_t k = 1; k <= m.waypoints(); ++k) {
+        const double f = double(k) / double(m.waypoints() + 1);
         x.insert(x.end(), {m.start[0] + f * (m.goal[0] - m.start[0]),
                            m.start[1] + f * (m.goal[1] - m.start[1]), 60.0});
     }

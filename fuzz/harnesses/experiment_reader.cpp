@@ -4,11 +4,11 @@
 #include "fuzz_support.hpp"
 
 #include "starling/algorithms/register.hpp"
-#include "starling/encodings/register.hpp"
-#include "starling/experiment.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/experiment/experiment.hpp"
+#include "starling/experiment/runner.hpp"
 #include "starling/path_planning/register.hpp"
 #include "starling/problems/register.hpp"
-#include "starling/runner.hpp"
 
 #include <cstdlib>
 
@@ -42,8 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         STARLING_FUZZ_CHECK(!e.problems.empty() && !e.algorithms.empty());
         STARLING_FUZZ_CHECK(e.runs >= 1 && e.trace_every >= 1);
         check_experiment(e, registry());
-        // As the manifest is written (framework/src/runner.cpp): any bytes in a label or a
-        // name are replaced, never an exception (found by this harness).
+        // As the manifest is written (framework/src/experiment/runner.cpp): any bytes in a label or
+        // a name are replaced, never an exception (found by this harness).
         (void)to_json(e).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
     });
     return 0;

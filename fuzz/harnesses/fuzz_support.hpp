@@ -4,7 +4,7 @@
 // allocation it cannot make), a scratch file for readers that take a path, and invariants that
 // abort when broken.
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <unistd.h>
 

@@ -4,7 +4,7 @@
 
 #include "fuzz_support.hpp"
 
-#include "starling/results.hpp"
+#include "starling/experiment/results.hpp"
 
 #include <set>
 #include <tuple>

@@ -1,6 +1,6 @@
 #include "starling/problems/benchmark.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <fmt/format.h>
 

@@ -1,7 +1,7 @@
 #include "starling/problems/shift_rotation.hpp"
 
-#include "starling/error.hpp"
-#include "starling/random.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/random.hpp"
 
 #include <fmt/format.h>
 

@@ -5,7 +5,7 @@
 // main thread). A pending KeyboardInterrupt stops the run; the caller then raises it
 // (pybind11::error_already_set). It only reads the clock otherwise: the run's numbers are the same.
 
-#include "starling/observer.hpp"
+#include "starling/core/observer.hpp"
 
 #include <pybind11/pybind11.h>
 

@@ -11,14 +11,14 @@
 #include "result_to_python.hpp"
 #include "session.hpp"
 
-#include "starling/error.hpp"
-#include "starling/experiment.hpp"
-#include "starling/plugin_loader.hpp"
-#include "starling/results.hpp"
-#include "starling/run_settings.hpp"
-#include "starling/runner.hpp"
-#include "starling/solve.hpp"
-#include "starling/version.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/plugin_loader.hpp"
+#include "starling/core/run_settings.hpp"
+#include "starling/core/solve.hpp"
+#include "starling/core/version.hpp"
+#include "starling/experiment/experiment.hpp"
+#include "starling/experiment/results.hpp"
+#include "starling/experiment/runner.hpp"
 
 #include <fmt/format.h>
 #include <pybind11/numpy.h>

@@ -3,9 +3,9 @@
 // resolve_parameters (unknown names, ranges and choices give the same messages as YAML and the
 // CLI's --set), and -> a Termination (iterations, evaluations, seconds, target).
 
-#include "starling/error.hpp"
-#include "starling/parameters.hpp"
-#include "starling/termination.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/parameters.hpp"
+#include "starling/core/termination.hpp"
 
 #include <pybind11/pybind11.h>
 

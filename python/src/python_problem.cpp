@@ -1,6 +1,6 @@
 #include "python_problem.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <fmt/format.h>
 #include <pybind11/numpy.h>

@@ -12,7 +12,7 @@
 // Every call into Python holds the GIL, which the module releases while an optimizer runs.
 // Copies share the Python object (AnyProblem copies are cheap and need no GIL).
 
-#include "starling/problem.hpp"
+#include "starling/core/problem.hpp"
 
 #include <pybind11/pybind11.h>
 

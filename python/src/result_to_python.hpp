@@ -3,7 +3,7 @@
 // null-for-infinity rules as a runs.jsonl record (docs/results-format.md), except that infinite
 // numbers stay float('inf') and arrays are numpy arrays.
 
-#include "starling/solve.hpp"
+#include "starling/core/solve.hpp"
 
 #include <pybind11/pybind11.h>
 

@@ -1,8 +1,8 @@
 #include "session.hpp"
 
 #include "starling/algorithms/register.hpp"
-#include "starling/encodings/register.hpp"
-#include "starling/plugin_loader.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/core/plugin_loader.hpp"
 #include "starling/problems/register.hpp"
 
 namespace starling::python {

@@ -4,7 +4,7 @@
 // Each call takes a snapshot (a shared_ptr to an immutable registry) before it releases the GIL,
 // so a plugin loaded from another Python thread meanwhile never changes a registry in use.
 
-#include "starling/registry.hpp"
+#include "starling/core/registry.hpp"
 
 #include <filesystem>
 #include <memory>

@@ -6,7 +6,7 @@
 
 #include "starling/algorithms/pso.hpp"
 #include "starling/algorithms/spso_plus.hpp"
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,8 +2,8 @@
 // behind `starling stats` and `--resume` must read each as its expected.json says, as the
 // report's Python reader does (tests/report/test_damaged_results.py).
 
-#include "starling/error.hpp"
-#include "starling/results.hpp"
+#include "starling/core/error.hpp"
+#include "starling/experiment/results.hpp"
 
 #include <fmt/format.h>
 #include <catch2/catch.hpp>

@@ -4,9 +4,9 @@
 
 #include "experiment_fixtures.hpp"
 
-#include "starling/memory_limits.hpp"
-#include "starling/observer.hpp"
-#include "starling/runner.hpp"
+#include "starling/core/memory_limits.hpp"
+#include "starling/core/observer.hpp"
+#include "starling/experiment/runner.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -6,8 +6,8 @@
 #include "cluster_fixtures.hpp"
 #include "experiment_fixtures.hpp"
 
-#include "starling/results.hpp"
-#include "starling/results_directory.hpp"
+#include "starling/experiment/results.hpp"
+#include "starling/experiment/results_directory.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -4,7 +4,7 @@
 
 #include "child_process.hpp"
 
-#include "starling/results.hpp"
+#include "starling/experiment/results.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -4,8 +4,8 @@
 
 #include "experiment_fixtures.hpp"
 
-#include "starling/results.hpp"
-#include "starling/runner.hpp"
+#include "starling/experiment/results.hpp"
+#include "starling/experiment/runner.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -10,7 +10,7 @@
 
 #include "experiment_fixtures.hpp"
 
-#include "starling/random.hpp"
+#include "starling/core/random.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -5,10 +5,10 @@
 #include "cluster_fixtures.hpp"
 #include "experiment_fixtures.hpp"
 
-#include "starling/error.hpp"
-#include "starling/results.hpp"
-#include "starling/results_directory.hpp"
-#include "starling/shard.hpp"
+#include "starling/core/error.hpp"
+#include "starling/experiment/results.hpp"
+#include "starling/experiment/results_directory.hpp"
+#include "starling/experiment/shard.hpp"
 
 #include <fmt/format.h>
 #include <catch2/catch.hpp>

@@ -2,7 +2,7 @@
 // /usr/bin/python3 with Debian 12's python3-scipy 1.10.1, run once by hand; the calls are given
 // so anyone can recompute them.
 
-#include "starling/statistics.hpp"
+#include "starling/analysis/statistics.hpp"
 
 #include <catch2/catch.hpp>
 

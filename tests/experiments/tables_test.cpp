@@ -3,9 +3,9 @@
 
 #include "experiment_fixtures.hpp"
 
-#include "starling/analysis.hpp"
-#include "starling/results.hpp"
-#include "starling/tables.hpp"
+#include "starling/analysis/analysis.hpp"
+#include "starling/analysis/tables.hpp"
+#include "starling/experiment/results.hpp"
 
 #include <catch2/catch.hpp>
 

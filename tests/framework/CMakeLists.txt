@@ -3,3 +3,6 @@ starling_add_test(NAME framework_tests
   LIBRARIES starling::framework yaml-cpp)
 starling_add_test(NAME cli_tests SOURCES cli_test.cpp LIBRARIES starling::framework)
 add_dependencies(cli_tests starling)
+# The layers of docs/architecture.md: no include points upward.
+add_test(NAME "framework: includes follow the layers"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})

@@ -1,9 +1,9 @@
 // The constraint rules (constraints.hpp) and how the Run applies them and the initial
 // distribution (run_settings.hpp).
 
-#include "starling/encodings/cartesian.hpp"
-#include "starling/run_settings.hpp"
-#include "starling/solve.hpp"
+#include "starling/core/encodings/cartesian.hpp"
+#include "starling/core/run_settings.hpp"
+#include "starling/core/solve.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
-#include "starling/encodings/cartesian.hpp"
-#include "starling/encodings/hyperspherical.hpp"
-#include "starling/encodings/phase_angle.hpp"
-#include "starling/encodings/spherical_chain.hpp"
+#include "starling/core/encodings/cartesian.hpp"
+#include "starling/core/encodings/hyperspherical.hpp"
+#include "starling/core/encodings/phase_angle.hpp"
+#include "starling/core/encodings/spherical_chain.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
-#include "starling/experiment.hpp"
-#include "starling/encodings/register.hpp"
+#include "starling/experiment/experiment.hpp"
+#include "starling/core/encodings/register.hpp"
 
 #include <yaml-cpp/yaml.h>
 #include <catch2/catch.hpp>

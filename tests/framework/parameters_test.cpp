@@ -1,4 +1,4 @@
-#include "starling/parameters.hpp"
+#include "starling/core/parameters.hpp"
 
 #include <yaml-cpp/yaml.h>
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-#include "starling/random.hpp"
+#include "starling/core/random.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
-#include "starling/encodings/cartesian.hpp"
-#include "starling/solve.hpp"
+#include "starling/core/encodings/cartesian.hpp"
+#include "starling/core/solve.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,9 +2,9 @@
 // A registry with the encodings and the pagmo bridge, and a one-call way to run a bridged
 // algorithm (bounds checked by the Run).
 
-#include "starling/encodings/register.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/core/solve.hpp"
 #include "starling/pagmo/register.hpp"
-#include "starling/solve.hpp"
 
 #include "test_problems.hpp"
 

@@ -1,7 +1,7 @@
 // A starling problem, through an encoding, as a pagmo user-defined problem.
 #include "starling/pagmo/problem_adapter.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include "test_problems.hpp"
 

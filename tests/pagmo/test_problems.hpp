@@ -1,9 +1,9 @@
 #pragma once
 // Small problems and an encoding for the pagmo bridge's tests.
 
-#include "starling/encoding.hpp"
-#include "starling/encodings/cartesian.hpp"
-#include "starling/problem.hpp"
+#include "starling/core/encoding.hpp"
+#include "starling/core/encodings/cartesian.hpp"
+#include "starling/core/problem.hpp"
 
 #include <cmath>
 #include <limits>

@@ -5,12 +5,12 @@
 
 #include "path_planning_support.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/random.hpp"
+#include "starling/core/registry.hpp"
 #include "starling/path_planning/cost/path_cost_term.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/path_planning/terrain/geographic_frame.hpp"
-#include "starling/random.hpp"
-#include "starling/registry.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -157,9 +157,9 @@ TEST_CASE("a term added through the registry is evaluated, weighted and named",
     testing::TemporaryFolder folder;
     const Registry registry = registry_with_climb();
     const UavPathProblem plain = make_uav_path_problem(folder.write("a.yaml", scenario_text("")));
-    const UavPathProblem climb = make_uav_path_problem(
-        folder.write("b.yaml", scenario_text("cost: {terms: [climb]}\n")), std::nullopt, 0,
-        UavPathProblem::default_corridor, &registry);
+    const UavPathProblem climb =
+        make_uav_path_problem(folder.write("b.yaml", scenario_text("cost: {terms: [climb]}\n")),
+                              std::nullopt, 0, UavPathProblem::default_corridor, &registry);
     const UavPathProblem weighted = make_uav_path_problem(
         folder.write("c.yaml", scenario_text("cost: {terms: [climb], weights: {climb: 0.5}}\n")),
         std::nullopt, 0, UavPathProblem::default_corridor, &registry);
@@ -223,7 +223,8 @@ TEST_CASE("a scenario's cost terms and weights are checked, naming the file and 
                           Catch::Contains("unknown cost term 'clmb'") && Catch::Contains("climb"));
     }
     SECTION("a plugin's term without its plugin") {
-        const std::string e = error_of(folder.write("b.yaml", scenario_text("cost: {terms: [climb]}\n")));
+        const std::string e =
+            error_of(folder.write("b.yaml", scenario_text("cost: {terms: [climb]}\n")));
         CHECK_THAT(e, Catch::Contains("unknown cost term 'climb'"));
     }
     SECTION("a weight for a term the scenario does not have") {
@@ -233,23 +234,27 @@ TEST_CASE("a scenario's cost terms and weights are checked, naming the file and 
                           Catch::Contains("add 'climb' under cost: terms:"));
     }
     SECTION("a negative or missing weight") {
-        CHECK_THAT(error_of(folder.write("d.yaml", scenario_text("cost: {weights: {length: -1}}\n"))),
-                   Catch::Contains("cost.weights.length"));
+        CHECK_THAT(
+            error_of(folder.write("d.yaml", scenario_text("cost: {weights: {length: -1}}\n"))),
+            Catch::Contains("cost.weights.length"));
         CHECK_THAT(error_of(folder.write("e.yaml", scenario_text("cost: {weights: [5, 1, 10]}\n"))),
                    Catch::Contains("four weights"));
     }
     SECTION("a term twice, and a parameter it does not have") {
-        CHECK_THAT(error_of(folder.write("f.yaml", scenario_text("cost: {terms: [climb, climb]}\n")),
-                            &registry),
-                   Catch::Contains("asked for twice"));
-        CHECK_THAT(error_of(folder.write("g.yaml",
-                                         scenario_text("cost: {terms: [{name: climb, limt: 3}]}\n")),
-                            &registry),
-                   Catch::Contains("cost.terms[0].limt") && Catch::Contains("limit"));
-        CHECK_THAT(error_of(folder.write("h.yaml",
-                                         scenario_text("cost: {terms: [{name: climb, limit: -3}]}\n")),
-                            &registry),
-                   Catch::Contains("limit"));
+        CHECK_THAT(
+            error_of(folder.write("f.yaml", scenario_text("cost: {terms: [climb, climb]}\n")),
+                     &registry),
+            Catch::Contains("asked for twice"));
+        CHECK_THAT(
+            error_of(
+                folder.write("g.yaml", scenario_text("cost: {terms: [{name: climb, limt: 3}]}\n")),
+                &registry),
+            Catch::Contains("cost.terms[0].limt") && Catch::Contains("limit"));
+        CHECK_THAT(
+            error_of(folder.write("h.yaml",
+                                  scenario_text("cost: {terms: [{name: climb, limit: -3}]}\n")),
+                     &registry),
+            Catch::Contains("limit"));
     }
 }
 
@@ -335,23 +340,23 @@ TEST_CASE("no-fly zones keep a margin, and a bad file or an unplaced terrain is 
     write_square(folder);
     SECTION("20 m from the square with a 50 m margin: 30 m short on each segment") {
         const UavPathProblem p = make_uav_path_problem(
-            folder.write("margin.yaml",
-                         placed_scenario(1120, "cost: {terms: [{name: no-fly-zones, file: "
-                                               "zones.geojson, margin: 50}]}\n")));
+            folder.write("margin.yaml", placed_scenario(1120,
+                                                        "cost: {terms: [{name: no-fly-zones, file: "
+                                                        "zones.geojson, margin: 50}]}\n")));
         const CostBreakdown b = p.breakdown(std::vector<double>{1000.0, 1120.0, 150.0});
         CHECK_FALSE(b.feasible);
         CHECK(b.violation == Approx(2 * 30.0).epsilon(1e-6));
         const UavPathProblem narrow = make_uav_path_problem(
-            folder.write("narrow.yaml",
-                         placed_scenario(1120, "cost: {terms: [{name: no-fly-zones, file: "
-                                               "zones.geojson, margin: 10}]}\n")));
+            folder.write("narrow.yaml", placed_scenario(1120,
+                                                        "cost: {terms: [{name: no-fly-zones, file: "
+                                                        "zones.geojson, margin: 10}]}\n")));
         CHECK(narrow.breakdown(std::vector<double>{1000.0, 1120.0, 150.0}).feasible);
     }
     SECTION("a missing file") {
         CHECK_THAT(error_of(folder.write(
-                       "missing.yaml",
-                       placed_scenario(1000, "cost: {terms: [{name: no-fly-zones, file: "
-                                             "nowhere.geojson}]}\n"))),
+                       "missing.yaml", placed_scenario(1000,
+                                                       "cost: {terms: [{name: no-fly-zones, file: "
+                                                       "nowhere.geojson}]}\n"))),
                    Catch::Contains("cost.terms[0]") && Catch::Contains("nowhere.geojson"));
     }
     SECTION("points instead of polygons") {
@@ -360,9 +365,9 @@ TEST_CASE("no-fly zones keep a margin, and a bad file or an unplaced terrain is 
                         "properties": {}, "geometry": {"type": "Point",
                         "coordinates": [151.2, -33.87]}}]})");
         CHECK_THAT(error_of(folder.write(
-                       "points.yaml",
-                       placed_scenario(1000, "cost: {terms: [{name: no-fly-zones, file: "
-                                             "points.geojson}]}\n"))),
+                       "points.yaml", placed_scenario(1000,
+                                                      "cost: {terms: [{name: no-fly-zones, file: "
+                                                      "points.geojson}]}\n"))),
                    Catch::Contains("not a polygon"));
     }
     SECTION("a terrain with no place on Earth") {

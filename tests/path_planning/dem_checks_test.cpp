@@ -6,7 +6,7 @@
 #include "geotiff_writer.hpp"
 #include "path_planning_support.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/path_planning/terrain/terrain.hpp"
 

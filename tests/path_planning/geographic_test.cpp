@@ -3,7 +3,7 @@
 
 #include "mission_support.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 #include "starling/path_planning/scenario/scenario.hpp"
 #include "starling/path_planning/terrain/geographic_frame.hpp"
 

@@ -127,7 +127,7 @@ inline std::string geographic_scenario(const std::filesystem::path& dem_file,
 // The decision vector of a path through the straight line from start to goal, at `agl`.
 inline std::vector<double> straight_decision(const path_planning::PathModel& m, double agl) {
     std::vector<double> x;
-    const std::size_t n = m.points();
+    const std::size_t n = m.waypoints();
     for (std::size_t i = 1; i <= n; ++i) {
         const double t = double(i) / double(n + 1);
         x.push_back(m.start[0] + t * (m.goal[0] - m.start[0]));

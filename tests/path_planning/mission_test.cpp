@@ -4,7 +4,7 @@
 
 #include "mission_support.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 #include "starling/path_planning/mission/mission_files.hpp"
 
 #include <gdal_priv.h>

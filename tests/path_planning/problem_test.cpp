@@ -5,10 +5,10 @@
 #include "shared_data.hpp"
 
 #include "starling/algorithms/pso.hpp"
-#include "starling/encodings/register.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/core/solve.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/path_planning/register.hpp"
-#include "starling/solve.hpp"
 
 using namespace starling;
 using namespace starling::path_planning;

@@ -4,9 +4,9 @@
 #include "path_planning_support.hpp"
 #include "shared_data.hpp"
 
-#include "starling/encodings/register.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/core/registry.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
-#include "starling/registry.hpp"
 
 #include <fmt/format.h>
 

@@ -3,9 +3,9 @@
 
 #include "path_planning_support.hpp"
 
+#include "starling/core/random.hpp"
 #include "starling/path_planning/cost/paper_terms.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
-#include "starling/random.hpp"
 
 #include <cmath>
 #include <limits>

@@ -4,7 +4,7 @@
 #include "path_planning_support.hpp"
 #include "shared_data.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/path_planning/register.hpp"
 

@@ -4,9 +4,9 @@
 #include "geotiff_writer.hpp"
 #include "path_planning_support.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/random.hpp"
 #include "starling/path_planning/terrain/terrain.hpp"
-#include "starling/random.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,10 +3,10 @@
 
 #include "path_planning_support.hpp"
 
+#include "starling/core/random.hpp"
 #include "starling/path_planning/cost/reference_cost.hpp"
 #include "starling/path_planning/cost/safe_cost.hpp"
 #include "starling/path_planning/cost/threat_grid.hpp"
-#include "starling/random.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -59,10 +59,10 @@ std::shared_ptr<const PathModel> without_index(const PathModel& model) {
 
 // A random path: waypoints near the straight line (most), or anywhere on the map.
 std::vector<double> random_path(const PathModel& m, Random& random) {
-    std::vector<double> x(3 * m.points());
+    std::vector<double> x(3 * m.waypoints());
     const bool anywhere = random.uniform() < 0.3;
-    for (std::size_t k = 0; k < m.points(); ++k) {
-        const double along = double(k + 1) / double(m.points() + 1);
+    for (std::size_t k = 0; k < m.waypoints(); ++k) {
+        const double along = double(k + 1) / double(m.waypoints() + 1);
         const double cx = m.start[0] + along * (m.goal[0] - m.start[0]);
         const double cy = m.start[1] + along * (m.goal[1] - m.start[1]);
         const double spread = 0.08 * (m.x_max - m.x_min);

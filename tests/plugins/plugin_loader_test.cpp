@@ -1,4 +1,4 @@
-#include "starling/plugin_loader.hpp"
+#include "starling/core/plugin_loader.hpp"
 
 #include "starling/version_config.hpp"
 

@@ -2,10 +2,10 @@
 // dimension limits.
 
 #include "starling/problems/functions.hpp"
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/registry.hpp"
 #include "starling/problems/benchmark.hpp"
 #include "starling/problems/register.hpp"
-#include "starling/registry.hpp"
 
 #include <catch2/catch.hpp>
 

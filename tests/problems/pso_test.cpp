@@ -14,11 +14,11 @@
 //     of the 20 do (the chance of fewer is 6e-6 at that rate).
 
 #include "starling/algorithms/pso.hpp"
-#include "starling/encodings/register.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/core/registry.hpp"
+#include "starling/core/solve.hpp"
 #include "starling/problems/benchmark.hpp"
 #include "starling/problems/register.hpp"
-#include "starling/registry.hpp"
-#include "starling/solve.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -72,7 +72,7 @@ print(f"{'schwefel':16s} at [600.0, -420.0]: "
 
 # --- The documented seed derivation of shift and rotation, re-implemented from the standard:
 # std::mt19937_64 (C++ [rand.predef]), starling::Random's uniform and normal, FNV-1a and
-# SplitMix64 as framework/include/starling/random.hpp documents them.
+# SplitMix64 as framework/include/starling/core/random.hpp documents them.
 M64 = (1 << 64) - 1
 
 

@@ -1,9 +1,9 @@
 // The registered benchmark problems: names, parameters, and errors that name the parameter.
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/registry.hpp"
 #include "starling/problems/benchmark.hpp"
 #include "starling/problems/register.hpp"
-#include "starling/registry.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,11 +1,11 @@
 // Shift and rotation: seeded, inside the box, orthogonal, and keeping f* at the moved optimum.
 
 #include "starling/problems/shift_rotation.hpp"
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/random.hpp"
+#include "starling/core/registry.hpp"
 #include "starling/problems/benchmark.hpp"
 #include "starling/problems/register.hpp"
-#include "starling/random.hpp"
-#include "starling/registry.hpp"
 
 #include <Eigen/LU>
 #include <catch2/catch.hpp>

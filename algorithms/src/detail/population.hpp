@@ -2,9 +2,9 @@
 // Small pieces every population-based optimizer in algorithms/ needs: a uniform initial
 // population, the index of the best fitness and a ranking by fitness. Internal to algorithms/.
 
-#include "starling/error.hpp"
-#include "starling/random.hpp"
-#include "starling/run.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/random.hpp"
+#include "starling/core/run.hpp"
 
 #include <algorithm>
 #include <numeric>

@@ -8,7 +8,7 @@
 // assumes a budget of `fallback_evaluations` (each optimizer documents its choice) and stays at
 // its final value once that is spent.
 
-#include "starling/run.hpp"
+#include "starling/core/run.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -10,8 +10,8 @@
 // A scenario in safe mode asks for it by name and weighs it like any other term:
 //   cost: {terms: [{name: climb-energy, max_climb: 400}], weights: {climb-energy: 2}}
 
+#include "starling/core/registry.hpp"
 #include "starling/path_planning/cost/path_cost_term.hpp"
-#include "starling/registry.hpp"
 
 #include <algorithm>
 #include <limits>

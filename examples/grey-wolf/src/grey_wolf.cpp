@@ -4,8 +4,8 @@
 // one towards each leader, X_k = L_k - A |C L_k - X| with A = 2a r1 - a, C = 2 r2, and a falling
 // linearly from 2 to 0 over the run. Positions are clamped to the box.
 
-#include "starling/optimizer.hpp"
-#include "starling/registry.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/registry.hpp"
 
 #include <algorithm>
 #include <limits>

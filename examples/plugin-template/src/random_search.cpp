@@ -2,8 +2,8 @@
 // the whole contract an optimizer meets: take randomness from run.random(), evaluate in batches
 // through the run, call end_initialization() and end_iteration(), stop when should_stop().
 
-#include "starling/optimizer.hpp"
-#include "starling/registry.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/registry.hpp"
 
 #include <vector>
 

@@ -1,10 +1,4 @@
 #pragma once
-// Build identification, for manifests and plugin compatibility checks.
-
-namespace starling {
-
-const char* version();     // the project version, e.g. "0.1.0"
-const char* git_commit();  // the commit the build was configured from, or "unknown"
-const char* compiler();
-
-}  // namespace starling
+// Moved to starling/core/version.hpp (0.2): this header keeps plugins written against 0.1.0
+// building, and goes in 0.3.
+#include "starling/core/version.hpp"

@@ -1,9 +1,9 @@
 #include "starling/mpi_runner.hpp"
 
-#include "starling/error.hpp"
-#include "starling/results.hpp"
-#include "starling/results_directory.hpp"
-#include "starling/run_matrix.hpp"
+#include "starling/core/error.hpp"
+#include "starling/experiment/results.hpp"
+#include "starling/experiment/results_directory.hpp"
+#include "starling/experiment/run_matrix.hpp"
 
 #include <fmt/format.h>
 #include <mpi.h>

@@ -1,6 +1,6 @@
 #include "starling/mpi_session.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

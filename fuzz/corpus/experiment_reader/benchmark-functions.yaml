@@ -3,7 +3,7 @@
 # 10000 x D evaluations, 51 runs, and the error f(x) - f* with errors below 1e-8 counted as 0.
 # SPSO appears in both spherical encodings: the spherical chain (the paper's SPSO; with no
 # start and goal the chain of 3-d points starts at the centre of the box, see
-# framework/include/starling/encodings/spherical_chain.hpp) and one hyperspherical vector
+# framework/include/starling/core/encodings/spherical_chain.hpp) and one hyperspherical vector
 # (r, theta_1..theta_{D-1}) about the box's centre.
 #   starling run configs/experiments/benchmark-functions.yaml --out results/benchmark-functions
 #   starling stats results/benchmark-functions        (metric error, zero below 1e-8: see below)

@@ -6,7 +6,7 @@
 
 #include "starling/pagmo/isa_guard.hpp"
 
-#include "starling/parameters.hpp"
+#include "starling/core/parameters.hpp"
 
 #include <pagmo/algorithm.hpp>
 

@@ -2,7 +2,7 @@
 
 #include "starling/pagmo/isa_guard.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

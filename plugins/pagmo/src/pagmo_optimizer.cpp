@@ -3,7 +3,7 @@
 #include "algorithm_catalogue.hpp"
 #include "run_problem.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

@@ -1,6 +1,6 @@
 #include "starling/pagmo/problem_adapter.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
 #include "run_problem.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <algorithm>
 

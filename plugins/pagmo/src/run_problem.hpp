@@ -10,7 +10,7 @@
 
 #include "starling/pagmo/isa_guard.hpp"
 
-#include "starling/run.hpp"
+#include "starling/core/run.hpp"
 
 #include <pagmo/threading.hpp>
 #include <pagmo/types.hpp>

@@ -3,10 +3,10 @@
 // from problems/, so these tests depend on nothing but the framework and algorithms/.
 
 #include "starling/algorithms/register.hpp"
-#include "starling/encodings/register.hpp"
-#include "starling/plugin_loader.hpp"
-#include "starling/registry.hpp"
-#include "starling/solve.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/core/plugin_loader.hpp"
+#include "starling/core/registry.hpp"
+#include "starling/core/solve.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "contract_checks.hpp"
 
-#include "starling/run_settings.hpp"
+#include "starling/core/run_settings.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 // and file helpers (reading a file, runs.csv without its wall_seconds column).
 
 #include "starling/algorithms/register.hpp"
-#include "starling/encodings/register.hpp"
-#include "starling/experiment.hpp"
+#include "starling/core/encodings/register.hpp"
+#include "starling/experiment/experiment.hpp"
 
 #include <yaml-cpp/yaml.h>
 

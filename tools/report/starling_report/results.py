@@ -280,7 +280,7 @@ def _parse_run(record, where):
 
 def record_problem(record):
     """Why a parsed line is not a run record ('' when it is one): the rules of
-    docs/results-format.md, shared with the C++ reader (framework/src/results.cpp)."""
+    docs/results-format.md, shared with the C++ reader (framework/src/experiment/results.cpp)."""
     if not isinstance(record, dict):
         return "not a JSON object"
     for key in ("problem", "algorithm"):

@@ -27,8 +27,8 @@
 // 500 individuals; the paper gives no ABC parameters. limit = 0 means population x dimension
 // (Karaboga & Akay 2009).
 
-#include "starling/optimizer.hpp"
-#include "starling/parameters.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/parameters.hpp"
 
 namespace starling::algorithms {
 

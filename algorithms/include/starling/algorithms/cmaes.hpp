@@ -41,8 +41,8 @@
 // 2005) it starts again from a new random mean with lambda multiplied by population_growth, up to
 // max_restarts times.
 
-#include "starling/optimizer.hpp"
-#include "starling/parameters.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/parameters.hpp"
 
 namespace starling::algorithms {
 

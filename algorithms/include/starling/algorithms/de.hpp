@@ -12,8 +12,8 @@
 // many evaluations as the PSO variants (500 x 200); F and CR are not given there and default to
 // 0.5 and 0.9, Storn & Price's usual starting point.
 
-#include "starling/optimizer.hpp"
-#include "starling/parameters.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/parameters.hpp"
 
 namespace starling::algorithms {
 

@@ -21,9 +21,9 @@
 // path-delete-node, path-merge-nodes` uses them. Operators are built with their default
 // parameters and must be stateless (one GA object serves runs on several threads).
 
-#include "starling/optimizer.hpp"
-#include "starling/parameters.hpp"
-#include "starling/variation.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/parameters.hpp"
+#include "starling/core/variation.hpp"
 
 #include <memory>
 #include <vector>

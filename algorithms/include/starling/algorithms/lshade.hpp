@@ -29,8 +29,8 @@
 // ranking (p-best choice, size reduction) are broken at random, so an all-infeasible population
 // is not pulled towards its lowest indices.
 
-#include "starling/optimizer.hpp"
-#include "starling/parameters.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/parameters.hpp"
 
 namespace starling::algorithms {
 

@@ -10,8 +10,8 @@
 // algorithm 1): the whole swarm moves, is evaluated as one batch, then the global best moves.
 // Solutions compare by the run's constraint rule (constraints.hpp).
 
-#include "starling/optimizer.hpp"
-#include "starling/parameters.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/parameters.hpp"
 
 namespace starling::algorithms {
 

@@ -12,8 +12,8 @@
 // A coordinate sampled outside the genotype box is clamped onto its boundary. The swarm moves
 // synchronously: all particles are sampled, evaluated as one batch, then the bests are updated.
 
-#include "starling/optimizer.hpp"
-#include "starling/parameters.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/parameters.hpp"
 
 namespace starling::algorithms {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Registers every optimizer in algorithms/ and the names that pair one with an encoding.
 
-#include "starling/registry.hpp"
+#include "starling/core/registry.hpp"
 
 namespace starling::algorithms {
 

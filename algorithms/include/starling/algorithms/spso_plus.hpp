@@ -41,8 +41,8 @@
 //
 // Solutions compare by the run's constraint rule (constraints.hpp), like every optimizer.
 
-#include "starling/optimizer.hpp"
-#include "starling/parameters.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/parameters.hpp"
 
 namespace starling::algorithms {
 

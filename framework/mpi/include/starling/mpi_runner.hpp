@@ -9,8 +9,8 @@
 // (host, pid) runs which runs, so that after a rank dies and the job is stopped, `--resume`
 // names what was lost, and runs it again.
 
+#include "starling/experiment/runner.hpp"
 #include "starling/mpi_session.hpp"
-#include "starling/runner.hpp"
 
 namespace starling::mpi {
 

@@ -4,7 +4,7 @@
 #include "recipe_helpers.hpp"
 #include "recipes.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <fmt/format.h>
 

@@ -3,7 +3,7 @@
 #include "commands.hpp"
 #include "genotype_table.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
 
 #include <fmt/format.h>

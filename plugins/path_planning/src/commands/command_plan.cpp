@@ -2,15 +2,15 @@
 
 #include "commands.hpp"
 
-#include "starling/error.hpp"
-#include "starling/experiment.hpp"
-#include "starling/memory_limits.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/memory_limits.hpp"
+#include "starling/core/solve.hpp"
+#include "starling/experiment/experiment.hpp"
+#include "starling/experiment/results.hpp"
 #include "starling/path_planning/mission/mission.hpp"
 #include "starling/path_planning/mission/mission_files.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
 #include "starling/path_planning/terrain/geographic_frame.hpp"
-#include "starling/results.hpp"
-#include "starling/solve.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

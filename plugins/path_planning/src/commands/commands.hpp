@@ -1,7 +1,7 @@
 #pragma once
 // The plugin's subcommands of `starling`, registered as CommandEntry.
 
-#include "starling/registry.hpp"
+#include "starling/core/registry.hpp"
 
 #include <string>
 #include <vector>

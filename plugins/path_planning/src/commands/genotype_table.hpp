@@ -4,7 +4,7 @@
 // tx1..txN, ty1..tyN, tz1..tzN (phase-angle), g1..gD for any other encoding. Other columns
 // (an `id`, decoded values, costs) are allowed and ignored, except `id`, which is kept.
 
-#include "starling/types.hpp"
+#include "starling/core/types.hpp"
 
 #include <filesystem>
 #include <string>

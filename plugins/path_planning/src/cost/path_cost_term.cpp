@@ -1,10 +1,10 @@
 #include "starling/path_planning/cost/path_cost_term.hpp"
 
+#include "starling/core/registry.hpp"
+#include "starling/experiment/yaml_reading.hpp"
 #include "starling/path_planning/cost/no_fly_zones.hpp"
 #include "starling/path_planning/cost/paper_terms.hpp"
 #include "starling/path_planning/scenario/path_model.hpp"
-#include "starling/registry.hpp"
-#include "starling/yaml_reading.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -25,8 +25,10 @@ void add_cost_term(Registry& registry, CostTermEntry entry) {
         throw Error(fmt::format("cost term '{}' from {}: default weight {} is not >= 0",
                                 entry.info.name, registry.origin(), entry.default_weight));
     ComponentInfo info = entry.info;
-    registry.add(ExtensionEntry{cost_term_kind, std::move(info),
-                                std::make_shared<const CostTermEntry>(std::move(entry)), {}});
+    registry.add(ExtensionEntry{cost_term_kind,
+                                std::move(info),
+                                std::make_shared<const CostTermEntry>(std::move(entry)),
+                                {}});
 }
 
 const CostTermEntry* find_cost_term(const Registry& registry, const std::string& name) {
@@ -57,17 +59,16 @@ void register_cost_terms(Registry& registry) {
                    "F2",
                    1.0,
                    [](const CostTermContext& c) { return std::make_unique<ThreatTerm>(c.model); }});
-    add_cost_term(registry,
-                  {{"altitude",
-                    "F3: distance of each waypoint's height from the middle of the band "
-                    "(metres); leaving the band or coming closer to the ground than the "
-                    "clearance anywhere on a segment is infeasible",
-                    {}},
-                   "F3",
-                   10.0,
-                   [](const CostTermContext& c) {
-                       return std::make_unique<AltitudeTerm>(c.model);
-                   }});
+    add_cost_term(registry, {{"altitude",
+                              "F3: distance of each waypoint's height from the middle of the band "
+                              "(metres); leaving the band or coming closer to the ground than the "
+                              "clearance anywhere on a segment is infeasible",
+                              {}},
+                             "F3",
+                             10.0,
+                             [](const CostTermContext& c) {
+                                 return std::make_unique<AltitudeTerm>(c.model);
+                             }});
     add_cost_term(registry, {{"smoothness",
                               "F4: turning angles and changes of climb angle above the "
                               "thresholds (degrees)",
@@ -110,12 +111,13 @@ ParameterSet term_parameters(const CostTermEntry& entry, const YAML::Node& node,
                 std::vector<std::string> names;
                 for (const ParameterSpec& p : entry.info.parameters)
                     names.push_back(p.name);
-                throw ConfigError(where.child(key),
-                                  fmt::format("cost term '{}' has no parameter '{}'; its "
-                                              "parameters: {}",
-                                              entry.info.name, key,
-                                              names.empty() ? std::string("(none)")
-                                                            : fmt::format("{}", fmt::join(names, ", "))));
+                throw ConfigError(
+                    where.child(key),
+                    fmt::format("cost term '{}' has no parameter '{}'; its "
+                                "parameters: {}",
+                                entry.info.name, key,
+                                names.empty() ? std::string("(none)")
+                                              : fmt::format("{}", fmt::join(names, ", "))));
             }
             given[key] = parameter_from_yaml(*spec, item.second, where.child(key));
         }
@@ -152,8 +154,8 @@ std::vector<WeightedTerm> resolve_cost_terms(const PathModel& model,
                                 ? fmt::format(" (add '{}' under cost: terms: to use it)", w.name)
                                 : std::string()));
         if (!(w.value >= 0.0) || !std::isfinite(w.value))
-            throw ConfigError(w.where, fmt::format("a weight must be a finite number >= 0, not {}",
-                                                   w.value));
+            throw ConfigError(
+                w.where, fmt::format("a weight must be a finite number >= 0, not {}", w.value));
         weight_of[w.name] = w.value;
     }
     std::vector<WeightedTerm> out;
@@ -176,8 +178,8 @@ std::vector<WeightedTerm> resolve_cost_terms(const PathModel& model,
         if (!term) throw ConfigError(where, fmt::format("cost term '{}' built nothing", name));
         const auto weight = weight_of.find(name);
         out.push_back({std::shared_ptr<const PathCostTerm>(std::move(term)),
-                       weight != weight_of.end() ? weight->second : entry.default_weight,
-                       entry.key, entry.info.name, entry.info.summary});
+                       weight != weight_of.end() ? weight->second : entry.default_weight, entry.key,
+                       entry.info.name, entry.info.summary});
     }
     return out;
 }

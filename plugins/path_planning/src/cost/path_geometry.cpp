@@ -6,8 +6,14 @@
 namespace starling::path_planning {
 
 PathGeometry::PathGeometry(std::size_t points)
-    : x(points), y(points), z(points), agl(points), dx(points - 1), dy(points - 1),
-      horizontal(points - 1), box(points - 1) {}
+    : x(points),
+      y(points),
+      z(points),
+      agl(points),
+      dx(points - 1),
+      dy(points - 1),
+      horizontal(points - 1),
+      box(points - 1) {}
 
 void PathGeometry::load_plane(const std::array<double, 3>& start, std::span<const double> waypoints,
                               const std::array<double, 3>& goal) {

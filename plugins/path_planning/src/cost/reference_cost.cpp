@@ -1,6 +1,6 @@
 #include "starling/path_planning/cost/reference_cost.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 #include "starling/path_planning/cost/angles.hpp"
 
 #include <algorithm>
@@ -173,7 +173,7 @@ double ReferenceCost::smoothness_cost() const {
 }
 
 bool ReferenceCost::load_plane(std::span<const double> x) const {
-    const std::size_t waypoints = model_->points();
+    const std::size_t waypoints = model_->waypoints();
     if (x.size() != 3 * waypoints) throw Error("uav-path: decision vector of the wrong size");
     const std::size_t columns = terrain_->columns();
     const double max_column = double(columns), max_row = double(terrain_->rows());
@@ -197,7 +197,7 @@ bool ReferenceCost::load_plane(std::span<const double> x) const {
 
 void ReferenceCost::load_heights(std::span<const double> x, double& altitude_cost,
                                  double& below_ground) const {
-    const std::size_t waypoints = model_->points();
+    const std::size_t waypoints = model_->waypoints();
     const float* heights = terrain_->data();
     auto& z = path_.z;
     z[0] = start_altitude_;

@@ -1,6 +1,6 @@
 #include "starling/path_planning/cost/safe_cost.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <cmath>
 #include <limits>
@@ -49,7 +49,7 @@ std::unique_ptr<CostModel> SafeCost::clone() const {
 }
 
 bool SafeCost::load_plane(std::span<const double> x) const {
-    const std::size_t waypoints = model_->points();
+    const std::size_t waypoints = model_->waypoints();
     if (x.size() != 3 * waypoints) throw Error("uav-path: decision vector of the wrong size");
     for (std::size_t i = 0; i < x.size(); i += 3) {
         if (!terrain_->inside_map(x[i], x[i + 1]) || !std::isfinite(x[i + 2])) return false;

@@ -1,6 +1,6 @@
 #include "starling/path_planning/problem/path_operators.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <fmt/format.h>
 

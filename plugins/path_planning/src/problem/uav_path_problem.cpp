@@ -1,9 +1,9 @@
 #include "starling/path_planning/problem/uav_path_problem.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
+#include "starling/experiment/results.hpp"
 #include "starling/path_planning/cost/reference_cost.hpp"
 #include "starling/path_planning/cost/safe_cost.hpp"
-#include "starling/results.hpp"
 
 #include <fmt/format.h>
 
@@ -34,7 +34,7 @@ UavPathProblem::UavPathProblem(std::shared_ptr<const PathModel> model, double co
         throw Error(
             fmt::format("uav-path: corridor must be a finite number >= 0, got {}", corridor_));
     const PathModel& m = *model_;
-    const auto d = Eigen::Index(3 * m.points());
+    const auto d = Eigen::Index(3 * m.waypoints());
     Vector lo(d), hi(d);
     for (Eigen::Index i = 0; i < d; i += 3) {
         lo[i] = m.x_min;
@@ -65,7 +65,7 @@ CostBreakdown UavPathProblem::breakdown(std::span<const double> x) const {
 
 void UavPathProblem::sample_initial(std::span<double> x, Random& rng) const {
     const PathModel& m = *model_;
-    const std::size_t waypoints = m.points();
+    const std::size_t waypoints = m.waypoints();
     if (x.size() != 3 * waypoints) throw Error("uav-path: decision vector of the wrong size");
     const double dx = m.goal[0] - m.start[0], dy = m.goal[1] - m.start[1];
     const double reach = corridor_ * std::sqrt(dx * dx + dy * dy);

@@ -1,6 +1,6 @@
 #include "starling/path_planning/scenario/path_model.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 #include "starling/path_planning/terrain/geographic_frame.hpp"
 
 #include <fmt/format.h>

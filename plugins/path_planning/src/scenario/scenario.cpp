@@ -2,8 +2,8 @@
 
 #include "starling/path_planning/cost/path_cost_term.hpp"
 
-#include "starling/error.hpp"
-#include "starling/yaml_reading.hpp"
+#include "starling/core/error.hpp"
+#include "starling/experiment/yaml_reading.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

@@ -1,8 +1,8 @@
 // Built-in terrain: synthetic hills from a seed, and flat ground. Neither needs a file.
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/random.hpp"
 #include "starling/path_planning/terrain/terrain.hpp"
-#include "starling/random.hpp"
 #include "terrain_cache.hpp"
 
 #include <fmt/format.h>

@@ -2,7 +2,7 @@
 // metric grid, nodata and negative values.
 
 #include "gdal_support.hpp"
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 #include "starling/path_planning/terrain/terrain.hpp"
 #include "terrain_cache.hpp"
 

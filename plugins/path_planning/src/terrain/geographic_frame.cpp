@@ -1,6 +1,6 @@
 #include "starling/path_planning/terrain/geographic_frame.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <gdal.h>
 #include <ogr_spatialref.h>

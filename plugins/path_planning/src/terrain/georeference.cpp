@@ -1,6 +1,6 @@
 #include "starling/path_planning/terrain/georeference.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <ogr_spatialref.h>
 

@@ -1,6 +1,6 @@
 #include "starling/path_planning/terrain/terrain.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <fmt/format.h>
 

@@ -8,7 +8,7 @@
 //   options.shift = problems::Shift::random;
 //   AnyProblem p = problems::Benchmark<problems::Rastrigin>(options);
 
-#include "starling/problem.hpp"
+#include "starling/core/problem.hpp"
 #include "starling/problems/functions.hpp"
 #include "starling/problems/shift_rotation.hpp"
 

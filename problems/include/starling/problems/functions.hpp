@@ -11,7 +11,7 @@
 // Adding a function: write such a class here and in functions.cpp, then one line in
 // src/register.cpp.
 
-#include "starling/types.hpp"
+#include "starling/core/types.hpp"
 
 #include <concepts>
 #include <cstddef>

@@ -1,7 +1,7 @@
 #pragma once
 // Registers the benchmark functions of problems/.
 
-#include "starling/registry.hpp"
+#include "starling/core/registry.hpp"
 
 namespace starling::problems {
 

@@ -20,10 +20,10 @@
 //                    blocking.
 //
 // Threading: apply() writes into mutable scratch vectors, so one object is used by one thread
-// at a time (as every problem, see starling/problem.hpp). The rotation matrix is shared, never
+// at a time (as every problem, see starling/core/problem.hpp). The rotation matrix is shared, never
 // copied, between copies.
 
-#include "starling/types.hpp"
+#include "starling/core/types.hpp"
 
 #include <cstdint>
 #include <memory>

@@ -16,7 +16,7 @@
 // allocation per evaluation that pagmo's interface does not let us avoid. The input copy reuses
 // a scratch vector.
 
-#include "starling/problem.hpp"
+#include "starling/core/problem.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -13,9 +13,9 @@
 // Deliberately free of pagmo headers: the bridge's own sources are the only code compiled
 // against them (see isa_guard.hpp).
 
-#include "starling/optimizer.hpp"
-#include "starling/parameters.hpp"
-#include "starling/registry.hpp"
+#include "starling/core/optimizer.hpp"
+#include "starling/core/parameters.hpp"
+#include "starling/core/registry.hpp"
 
 #include <string>
 #include <vector>

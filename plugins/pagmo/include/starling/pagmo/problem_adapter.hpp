@@ -20,8 +20,8 @@
 
 #include "starling/pagmo/isa_guard.hpp"
 
-#include "starling/encoding.hpp"
-#include "starling/problem.hpp"
+#include "starling/core/encoding.hpp"
+#include "starling/core/problem.hpp"
 
 #include <pagmo/threading.hpp>
 #include <pagmo/types.hpp>

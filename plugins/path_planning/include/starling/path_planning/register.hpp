@@ -2,7 +2,7 @@
 // Registers the path-planning plugin: the `uav-path` problem, the GA path operators
 // (path-add-node, path-delete-node, path-merge-nodes) and the `plan` and `evaluate` commands.
 
-#include "starling/registry.hpp"
+#include "starling/core/registry.hpp"
 
 namespace starling::path_planning {
 

@@ -11,8 +11,10 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 }
 
 AltitudeTerm::AltitudeTerm(const PathModel& m)
-    : terrain_(m.terrain), middle_((m.altitude_max + m.altitude_min) / 2.0),
-      lowest_(std::max(m.altitude_min, m.ground_clearance)), highest_(m.altitude_max),
+    : terrain_(m.terrain),
+      middle_((m.altitude_max + m.altitude_min) / 2.0),
+      lowest_(std::max(m.altitude_min, m.ground_clearance)),
+      highest_(m.altitude_max),
       clearance_(m.ground_clearance),
       sample_step_(std::min(m.terrain->spacing_x(), m.terrain->spacing_y())) {}
 
@@ -31,8 +33,7 @@ bool AltitudeTerm::screen(const PathGeometry& path) const {
 }
 
 bool AltitudeTerm::samples_clear_ground(const PathGeometry& path, std::size_t s, std::size_t level,
-                                        std::size_t first, std::size_t last,
-                                        double samples) const {
+                                        std::size_t first, std::size_t last, double samples) const {
     const double ax = path.x[s], ay = path.y[s], az = path.z[s];
     const double sx = path.dx[s], sy = path.dy[s];
     const double dz = path.z[s + 1] - az;
@@ -73,7 +74,8 @@ double AltitudeTerm::ground_shortfall(const PathGeometry& path, std::size_t s) c
     double worst = 0.0;
     for (double k = 1.0; k < samples; k += 1.0) {
         const double t = k / samples;
-        const double ground = terrain_->height_at(path.x[s] + t * path.dx[s], path.y[s] + t * path.dy[s]);
+        const double ground =
+            terrain_->height_at(path.x[s] + t * path.dx[s], path.y[s] + t * path.dy[s]);
         const double agl = path.z[s] + t * (path.z[s + 1] - path.z[s]) - ground;
         worst = std::max(worst, clearance_ - agl);
     }

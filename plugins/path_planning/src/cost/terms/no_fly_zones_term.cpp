@@ -84,9 +84,10 @@ std::vector<std::vector<std::vector<GeographicPoint>>> read_polygons(
             source.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
             to_wgs84.reset(OGRCreateCoordinateTransformation(&source, &wgs84));
             if (!to_wgs84)
-                throw Error(fmt::format("'{}': layer '{}' has a CRS that cannot be transformed "
-                                        "to WGS84",
-                                        file.string(), layer->GetName()));
+                throw Error(
+                    fmt::format("'{}': layer '{}' has a CRS that cannot be transformed "
+                                "to WGS84",
+                                file.string(), layer->GetName()));
         }
         const auto add = [&](const OGRPolygon& polygon) {
             std::vector<std::vector<GeographicPoint>> rings;
@@ -95,13 +96,15 @@ std::vector<std::vector<std::vector<GeographicPoint>>> read_polygons(
                 for (int i = 0; i < ring->getNumPoints(); ++i) {
                     double x = ring->getX(i), y = ring->getY(i);
                     if (to_wgs84 && !to_wgs84->Transform(1, &x, &y))
-                        throw Error(fmt::format("'{}': a point of layer '{}' cannot be "
-                                                "transformed to WGS84",
-                                                file.string(), layer->GetName()));
+                        throw Error(
+                            fmt::format("'{}': a point of layer '{}' cannot be "
+                                        "transformed to WGS84",
+                                        file.string(), layer->GetName()));
                     if (!std::isfinite(x) || !std::isfinite(y) || std::abs(y) > 90.0)
-                        throw Error(fmt::format("'{}': layer '{}' has a point ({}, {}) that is "
-                                                "not a longitude and latitude",
-                                                file.string(), layer->GetName(), x, y));
+                        throw Error(
+                            fmt::format("'{}': layer '{}' has a point ({}, {}) that is "
+                                        "not a longitude and latitude",
+                                        file.string(), layer->GetName(), x, y));
                     points.push_back({y, x});
                 }
                 if (points.size() >= 3) rings.push_back(std::move(points));
@@ -120,10 +123,10 @@ std::vector<std::vector<std::vector<GeographicPoint>>> read_polygons(
                         add(*p);
                     break;
                 default:
-                    throw Error(fmt::format("'{}': feature {} of layer '{}' is a {}, not a "
-                                            "polygon",
-                                            file.string(), feature->GetFID(), layer->GetName(),
-                                            g->getGeometryName()));
+                    throw Error(fmt::format(
+                        "'{}': feature {} of layer '{}' is a {}, not a "
+                        "polygon",
+                        file.string(), feature->GetFID(), layer->GetName(), g->getGeometryName()));
             }
         }
     }

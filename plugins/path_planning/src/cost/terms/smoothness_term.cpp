@@ -6,8 +6,10 @@
 namespace starling::path_planning {
 
 SmoothnessTerm::SmoothnessTerm(const PathModel& model)
-    : turn_weight_(model.turn_weight), climb_weight_(model.climb_weight),
-      turn_threshold_(model.turn_threshold), climb_threshold_(model.climb_threshold) {}
+    : turn_weight_(model.turn_weight),
+      climb_weight_(model.climb_weight),
+      turn_threshold_(model.turn_threshold),
+      climb_threshold_(model.climb_threshold) {}
 
 TermValue SmoothnessTerm::evaluate(const PathGeometry& path, bool, double&) const {
     const std::size_t points = path.points();

@@ -4,7 +4,7 @@
 
 #include "starling/path_planning/mission/mission_files.hpp"
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -2,8 +2,8 @@
 
 #include "starling/path_planning/mission/mission_files.hpp"
 
-#include "starling/error.hpp"
-#include "starling/results.hpp"
+#include "starling/core/error.hpp"
+#include "starling/experiment/results.hpp"
 
 #include <fmt/format.h>
 

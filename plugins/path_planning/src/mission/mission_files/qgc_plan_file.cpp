@@ -7,7 +7,7 @@
 
 #include "starling/path_planning/mission/mission_files.hpp"
 
-#include "starling/results.hpp"
+#include "starling/experiment/results.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -5,7 +5,7 @@
 // path through the same PathGeometry and name their terms the same way, so the problem, the
 // CLI's term table, results and the report take the names from terms() alone.
 
-#include "starling/constraints.hpp"
+#include "starling/core/constraints.hpp"
 
 #include <memory>
 #include <span>

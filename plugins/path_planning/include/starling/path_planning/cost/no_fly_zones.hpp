@@ -23,8 +23,7 @@ class NoFlyZonesTerm final : public CopyablePathCostTerm<NoFlyZonesTerm> {
     NoFlyZonesTerm(std::vector<Polygon> polygons, double margin);
 
     bool hard() const override { return true; }
-    TermValue evaluate(const PathGeometry& path, bool stop_early,
-                       double& violation) const override;
+    TermValue evaluate(const PathGeometry& path, bool stop_early, double& violation) const override;
 
     // How far a segment a-b intrudes into polygon p: the length inside it plus the margin, or
     // margin - (its distance to the boundary) when it stays outside but closer than the margin;

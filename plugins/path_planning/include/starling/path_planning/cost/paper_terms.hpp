@@ -14,8 +14,7 @@ namespace starling::path_planning {
 // F1: the 3D length of the path (absolute altitudes).
 class LengthTerm final : public CopyablePathCostTerm<LengthTerm> {
   public:
-    TermValue evaluate(const PathGeometry& path, bool stop_early,
-                       double& violation) const override;
+    TermValue evaluate(const PathGeometry& path, bool stop_early, double& violation) const override;
 };
 
 // F2, eq. 2: per threat and segment, (R + D + S) - d when the segment passes within the danger
@@ -26,8 +25,7 @@ class ThreatTerm final : public CopyablePathCostTerm<ThreatTerm> {
   public:
     explicit ThreatTerm(const PathModel& model);
     bool hard() const override { return true; }
-    TermValue evaluate(const PathGeometry& path, bool stop_early,
-                       double& violation) const override;
+    TermValue evaluate(const PathGeometry& path, bool stop_early, double& violation) const override;
 
     // The least clearance between the segment a-b (x, y, absolute altitude) and the threat's
     // solid cylinder (radius, from below the ground up to `top`): the paper's d - R.
@@ -55,8 +53,7 @@ class AltitudeTerm final : public CopyablePathCostTerm<AltitudeTerm> {
     explicit AltitudeTerm(const PathModel& model);
     bool hard() const override { return true; }
     bool screen(const PathGeometry& path) const override;
-    TermValue evaluate(const PathGeometry& path, bool stop_early,
-                       double& violation) const override;
+    TermValue evaluate(const PathGeometry& path, bool stop_early, double& violation) const override;
 
   private:
     double out_of_band(const PathGeometry& path) const;
@@ -77,8 +74,7 @@ class AltitudeTerm final : public CopyablePathCostTerm<AltitudeTerm> {
 class SmoothnessTerm final : public CopyablePathCostTerm<SmoothnessTerm> {
   public:
     explicit SmoothnessTerm(const PathModel& model);
-    TermValue evaluate(const PathGeometry& path, bool stop_early,
-                       double& violation) const override;
+    TermValue evaluate(const PathGeometry& path, bool stop_early, double& violation) const override;
 
   private:
     double turn_weight_, climb_weight_, turn_threshold_, climb_threshold_;

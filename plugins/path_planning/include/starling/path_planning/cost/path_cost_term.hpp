@@ -1,15 +1,16 @@
 #pragma once
-// A cost term of the safe mode (PathCostTerm; starling::CostTerm is a named value in results): one part of the UAV path cost, with a name, a default weight and
-// its own rule of feasibility and violation. The safe cost (safe_cost.hpp) is the weighted sum of
-// a list of terms over one PathGeometry: the paper's four first (length F1, threats F2, altitude
-// F3, smoothness F4), then the terms the scenario adds under `cost: terms:`. Terms are components
-// of the registry (kind "cost-term"): a plugin adds one with add_cost_term() in its register
-// function, as examples/cost-term-plugin does; docs/cost-model.md shows how.
+// A cost term of the safe mode (PathCostTerm; starling::CostTerm is a named value in results): one
+// part of the UAV path cost, with a name, a default weight and its own rule of feasibility and
+// violation. The safe cost (safe_cost.hpp) is the weighted sum of a list of terms over one
+// PathGeometry: the paper's four first (length F1, threats F2, altitude F3, smoothness F4), then
+// the terms the scenario adds under `cost: terms:`. Terms are components of the registry (kind
+// "cost-term"): a plugin adds one with add_cost_term() in its register function, as
+// examples/cost-term-plugin does; docs/cost-model.md shows how.
 //
 // Reference mode has no terms: it is the public code's cost, a frozen block (reference_cost.hpp).
 
-#include "starling/error.hpp"
-#include "starling/parameters.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/parameters.hpp"
 #include "starling/path_planning/cost/path_geometry.hpp"
 #include "starling/path_planning/scenario/scenario.hpp"
 

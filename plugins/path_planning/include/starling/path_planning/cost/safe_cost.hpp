@@ -1,6 +1,7 @@
 #pragma once
 // The safe cost: the paper's equations (section 2) in metres, plus what a real flight needs and
-// the public code skips, as a weighted sum of cost terms (path_path_cost_term.hpp) over one path geometry:
+// the public code skips, as a weighted sum of cost terms (path_path_cost_term.hpp) over one path
+// geometry:
 //   F1 length      3D length of the path (absolute altitudes, bilinear ground);
 //   F2 threats     eq. 2, with d the clearance to each threat's solid cylinder (a threat with a
 //                  top can be overflown); closer than the drone size is a collision (+inf);
@@ -49,8 +50,8 @@ class SafeCost final : public CostModel {
 
     std::shared_ptr<const PathModel> model_;
     const Terrain* terrain_;
-    std::vector<Slot> slots_;          // in the model's order: the order of terms()
-    std::vector<std::size_t> order_;   // evaluation order: hard terms first
+    std::vector<Slot> slots_;         // in the model's order: the order of terms()
+    std::vector<std::size_t> order_;  // evaluation order: hard terms first
     std::vector<TermName> names_;
     double start_altitude_ = 0.0;
     double goal_altitude_ = 0.0;

@@ -11,8 +11,8 @@
 //                     displaced sideways and vertically.
 // Results are clamped into the genotype box. Other encodings are refused with a clear error.
 
-#include "starling/registry.hpp"
-#include "starling/variation.hpp"
+#include "starling/core/registry.hpp"
+#include "starling/core/variation.hpp"
 
 namespace starling::path_planning {
 

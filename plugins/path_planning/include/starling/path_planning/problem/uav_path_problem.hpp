@@ -18,9 +18,9 @@
 // way along the straight start-goal line, moved by a uniform offset of up to `corridor` times
 // the start-goal distance in x and in y (clamped to the map), at a height uniform in the band.
 
+#include "starling/core/problem.hpp"
 #include "starling/path_planning/cost/cost_model.hpp"
 #include "starling/path_planning/scenario/path_model.hpp"
-#include "starling/problem.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -47,7 +47,7 @@ class UavPathProblem {
     static constexpr double default_corridor = 0.1;
 
     std::string name() const { return "uav-path"; }
-    std::size_t dimension() const { return 3 * model_->points(); }
+    std::size_t dimension() const { return 3 * model_->waypoints(); }
     const Bounds& bounds() const { return bounds_; }
     double evaluate(std::span<const double> x) const { return cost_->evaluate(x); }
     ConstrainedCost evaluate_constrained(std::span<const double> x) const {

@@ -52,7 +52,8 @@ struct PathModel {
     // scan over every threat (the same answers bit for bit: for tests and benchmarks).
     bool threat_index = true;
 
-    std::size_t points() const { return nodes - 2; }  // N, the decision points
+    // N, the waypoints between start and goal (the decision points); the path has N + 2 points.
+    std::size_t waypoints() const { return nodes - 2; }
     std::string xy_unit() const { return mode == CostMode::reference ? "px" : "m"; }
     // The ground under a map point as this mode looks it up: reference, the nearest pixel in
     // float32 (nullopt off the grid); safe, bilinear (nullopt off the map).

@@ -4,7 +4,7 @@
 // described in docs/scenarios.md; path_model.hpp turns a scenario into the model a cost mode
 // evaluates.
 
-#include "starling/error.hpp"
+#include "starling/core/error.hpp"
 #include "starling/path_planning/terrain/terrain.hpp"
 
 #include <yaml-cpp/yaml.h>

@@ -1,0 +1,76 @@
+#pragma once
+// spherical-chain (SPSO's encoding): the decision vector is a sequence of N points of k
+// coordinates (k = 3 for paths; 2 or 3 for a benchmark function whose dimension is a multiple
+// of k). Point j is point j-1 plus a spherical step; point 0 is the chain's origin.
+//
+// Genotype layout, per point: k = 3: (r, psi, phi); k = 2: (r, phi). r is the step length, psi
+// the elevation above the horizontal plane, phi the azimuth.
+//
+// Step, "standard" convention (azimuth from +x towards +y):
+//   dx = r cos(psi) cos(phi),  dy = r cos(psi) sin(phi),  dz = r sin(psi)
+// "reference" convention, as in the paper's public code (azimuth from +y towards +x):
+//   dx = r cos(psi) sin(phi),  dy = r cos(psi) cos(phi),  dz = r sin(psi)
+// In both, the centre of the azimuth range is phi0 = atan2(target_y - origin_y, target_x -
+// origin_x). Under "reference" that centre is mirrored about the 45 degree line (as the public
+// code does); under "standard" it points at the target.
+//
+// Search box. Anchored (the problem has a start and goal): r in [0, step_factor |goal-start| / N],
+// psi in [-elevation_limit, elevation_limit], phi in [phi0 - azimuth_limit, phi0 + azimuth_limit];
+// defaults step_factor 2, limits pi/4: the paper's box. Free (no anchor): origin = the centre of
+// the point box, r in [0, free_step x the diagonal of the point box] (free_step 0.5 by default:
+// half the diagonal), psi in [-pi/2, pi/2], phi in [-2 pi, 2 pi] (two turns, so that no direction
+// lies on the edge of the box) unless limits are given. With half the diagonal, two consecutive
+// points farther apart than that cannot both be reached (the shifted 30-dimensional sphere of
+// benchmark-functions.yaml has such a pair: the chain ends at error 9.911); free_step 1 reaches
+// every decision vector in the box.
+//
+// Repair ("clamp-chain"): each coordinate is clamped to the problem's bounds as soon as it is
+// computed, and the next point is built from the clamped point. This is the public code's rule.
+
+#include "starling/core/encoding.hpp"
+
+#include <optional>
+
+namespace starling::encodings {
+
+class SphericalChain {
+  public:
+    enum class Convention { standard, reference };
+    struct Options {
+        std::size_t point_dimension = 0;  // 0: the anchor's, else 3 (or 2 when D % 3 != 0)
+        Convention convention = Convention::standard;
+        double step_factor = 2.0;
+        double free_step = 0.5;  // free chains: largest step = free_step x the point box's diagonal
+        std::optional<double> elevation_limit;  // radians
+        std::optional<double> azimuth_limit;    // radians
+    };
+
+    SphericalChain(const EncodingContext& context, const Options& options);
+
+    std::string name() const { return "spherical-chain"; }
+    const Bounds& genotype_bounds() const { return genotype_; }
+    std::size_t decision_dimension() const { return decision_.size(); }
+    std::size_t point_dimension() const { return k_; }
+    std::size_t points() const { return points_; }
+    const Vector& origin() const { return origin_; }
+    double azimuth_centre() const { return phi0_; }
+    std::string repair_rule() const {
+        return "clamp-chain: each coordinate is clamped to the problem's bounds as soon as it is "
+               "computed; the next point is built from the clamped point";
+    }
+    void decode(std::span<const double> g, std::span<double> x) const;
+    // Inverse of decode for a decision vector inside the box (steps outside the genotype box
+    // are clamped into it, so encode(decode(g)) == g only when no clamping happened).
+    void encode(std::span<const double> x, std::span<double> g) const;
+
+  private:
+    Bounds decision_;
+    Bounds genotype_;
+    Vector origin_;
+    std::size_t k_ = 3;
+    std::size_t points_ = 0;
+    Convention convention_ = Convention::standard;
+    double phi0_ = 0.0;
+};
+
+}  // namespace starling::encodings

@@ -1,0 +1,140 @@
+#include "starling/core/encodings/spherical_chain.hpp"
+
+#include "starling/core/error.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace starling::encodings {
+
+namespace {
+constexpr double pi = std::numbers::pi;
+}
+
+SphericalChain::SphericalChain(const EncodingContext& context, const Options& options)
+    : decision_(context.decision_bounds) {
+    const std::size_t d = decision_.size();
+    k_ = options.point_dimension;
+    if (k_ == 0) k_ = context.anchor ? context.anchor->point_dimension : (d % 3 == 0 ? 3 : 2);
+    if (k_ != 2 && k_ != 3)
+        throw Error(fmt::format("spherical-chain: point_dimension must be 2 or 3, not {}", k_));
+    if (d == 0 || d % k_ != 0)
+        throw Error(fmt::format(
+            "spherical-chain: the problem's dimension {} is not a multiple of point_dimension {}",
+            d, k_));
+    points_ = d / k_;
+
+    convention_ = options.convention;
+    const auto K = Eigen::Index(k_);
+    double max_step = 0.0;
+    double elevation_limit = options.elevation_limit.value_or(pi / 2);
+    // A free chain's azimuth spans two turns: with a single turn [-pi, pi], a step whose best
+    // direction is near -pi/+pi sits on the edge of the box, where optimizers clamp it and get
+    // stuck; with two turns every direction has an interior representative.
+    double azimuth_limit = options.azimuth_limit.value_or(2 * pi);
+    if (context.anchor) {
+        const ChainAnchor& a = *context.anchor;
+        if (std::size_t(a.origin.size()) != k_ || std::size_t(a.target.size()) != k_)
+            throw Error("spherical-chain: the problem's anchor does not match point_dimension");
+        origin_ = a.origin;
+        const Vector delta = a.target - a.origin;
+        max_step = options.step_factor * delta.norm() / double(points_);
+        phi0_ = std::atan2(delta[1], delta[0]);
+        elevation_limit = options.elevation_limit.value_or(pi / 4);
+        azimuth_limit = options.azimuth_limit.value_or(pi / 4);
+    } else {
+        // A free chain starts at the centre of the box of one point and may step anywhere.
+        Vector lo = decision_.lower.head(K);
+        Vector hi = decision_.upper.head(K);
+        for (std::size_t p = 1; p < points_; ++p) {
+            lo = lo.cwiseMin(decision_.lower.segment(Eigen::Index(p * k_), K));
+            hi = hi.cwiseMax(decision_.upper.segment(Eigen::Index(p * k_), K));
+        }
+        origin_ = (lo + hi) / 2.0;
+        max_step = options.free_step * (hi - lo).norm();
+        phi0_ = 0.0;
+    }
+    if (!(max_step > 0.0))
+        throw Error("spherical-chain: the maximum step is zero (start equals goal, or a flat box)");
+
+    Vector glo(static_cast<Eigen::Index>(d)), ghi(static_cast<Eigen::Index>(d));
+    for (std::size_t p = 0; p < points_; ++p) {
+        const auto base = Eigen::Index(p * k_);
+        glo[base] = 0.0;
+        ghi[base] = max_step;
+        if (k_ == 3) {
+            glo[base + 1] = -elevation_limit;
+            ghi[base + 1] = elevation_limit;
+        }
+        glo[base + K - 1] = phi0_ - azimuth_limit;
+        ghi[base + K - 1] = phi0_ + azimuth_limit;
+    }
+    genotype_ = Bounds(glo, ghi);
+}
+
+void SphericalChain::decode(std::span<const double> g, std::span<double> x) const {
+    const double* lo = decision_.lower.data();
+    const double* hi = decision_.upper.data();
+    const bool reference = convention_ == Convention::reference;
+    if (k_ == 3) {
+        double px = origin_[0], py = origin_[1], pz = origin_[2];
+        for (std::size_t p = 0, i = 0; p < points_; ++p, i += 3) {
+            const double r = g[i], psi = g[i + 1], phi = g[i + 2];
+            // Sines and cosines of one angle side by side, so the compiler makes one sincos
+            // call of each pair (the same values, in about half the time: decoding is a large
+            // part of an SPSO evaluation).
+            const double sin_psi = std::sin(psi), cos_psi = std::cos(psi);
+            const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);
+            const double horizontal = r * cos_psi;
+            const double along_x = reference ? sin_phi : cos_phi;
+            const double along_y = reference ? cos_phi : sin_phi;
+            px = std::clamp(px + horizontal * along_x, lo[i], hi[i]);
+            py = std::clamp(py + horizontal * along_y, lo[i + 1], hi[i + 1]);
+            pz = std::clamp(pz + r * sin_psi, lo[i + 2], hi[i + 2]);
+            x[i] = px;
+            x[i + 1] = py;
+            x[i + 2] = pz;
+        }
+    } else {
+        double px = origin_[0], py = origin_[1];
+        for (std::size_t p = 0, i = 0; p < points_; ++p, i += 2) {
+            const double r = g[i], phi = g[i + 1];
+            const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);
+            const double along_x = reference ? sin_phi : cos_phi;
+            const double along_y = reference ? cos_phi : sin_phi;
+            px = std::clamp(px + r * along_x, lo[i], hi[i]);
+            py = std::clamp(py + r * along_y, lo[i + 1], hi[i + 1]);
+            x[i] = px;
+            x[i + 1] = py;
+        }
+    }
+}
+
+void SphericalChain::encode(std::span<const double> x, std::span<double> g) const {
+    const bool reference = convention_ == Convention::reference;
+    Vector previous = origin_;
+    const auto K = Eigen::Index(k_);
+    for (std::size_t p = 0; p < points_; ++p) {
+        const auto base = Eigen::Index(p * k_);
+        const Vector point = Eigen::Map<const Vector>(x.data() + base, K);
+        const Vector step = point - previous;
+        const double horizontal = std::hypot(step[0], step[1]);
+        const double r = step.norm();
+        double phi = reference ? std::atan2(step[0], step[1]) : std::atan2(step[1], step[0]);
+        // Pick the turn of the azimuth nearest the range's centre.
+        while (phi - phi0_ > pi)
+            phi -= 2 * pi;
+        while (phi - phi0_ < -pi)
+            phi += 2 * pi;
+        g[std::size_t(base)] = r;
+        if (k_ == 3) g[std::size_t(base) + 1] = std::atan2(step[2], horizontal);
+        g[std::size_t(base + K - 1)] = phi;
+        previous = point;
+    }
+    genotype_.clamp(g);
+}
+
+}  // namespace starling::encodings
