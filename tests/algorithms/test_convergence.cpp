@@ -9,6 +9,7 @@
 //    achieves; an algorithm without a claim here is still held to the floor.
 
 #include "contract_checks.hpp"
+#include "corner_problem.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -82,20 +83,6 @@ TEST_CASE("the optimizers that claim it escape an all-infeasible start",
     // family makes no such claim: its particles contract onto their initial personal bests
     // while those are all +inf (docs/algorithms.md); the contract for every algorithm is only
     // that such a run ends cleanly (test_infinite_costs.cpp).
-    struct SmallCorner {
-        Bounds box = Bounds::uniform(4, 0.0, 1.0);
-        std::string name() const { return "small-corner"; }
-        std::size_t dimension() const { return 4; }
-        const Bounds& bounds() const { return box; }
-        double evaluate(std::span<const double> x) const {
-            double s = 0.0;
-            for (double v : x) {
-                if (v > 0.25) return std::numeric_limits<double>::infinity();
-                s += (v - 0.1) * (v - 0.1);
-            }
-            return s;
-        }
-    };
     const Claim c = GENERATE(Claim{"qpso", {{"population", std::int64_t(20)}}, 20000, 1e-2},
                              Claim{"ga", {{"population", std::int64_t(100)}}, 20000, 1e-2},
                              Claim{"de", {{"population", std::int64_t(20)}}, 20000, 1e-2},
@@ -105,7 +92,8 @@ TEST_CASE("the optimizers that claim it escape an all-infeasible start",
     std::size_t infeasible_starts = 0;
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
         INFO(c.algorithm << " seed " << seed);
-        const RunResult r = run_checked(SmallCorner{}, optimizer, evaluations(c.budget), seed);
+        const RunResult r =
+            run_checked(CornerProblem{0.25, 0.1}, optimizer, evaluations(c.budget), seed);
         infeasible_starts += std::isinf(r.trace.front().best_fitness);
         CHECK(r.best_fitness < c.tolerance);
     }

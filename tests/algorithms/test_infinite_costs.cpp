@@ -2,6 +2,7 @@
 // +inf must neither crash, nor hang, nor produce NaN genotypes.
 
 #include "contract_checks.hpp"
+#include "corner_problem.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -34,24 +35,11 @@ TEST_CASE("the built-in optimizers keep searching an infinite-everywhere problem
 
 TEST_CASE("a feasible region found late is still exploited", "[algorithms][infinite]") {
     // Feasible only in a small corner box: most initial populations are entirely infeasible.
-    struct Corner {
-        Bounds box = Bounds::uniform(4, 0.0, 1.0);
-        std::string name() const { return "corner"; }
-        std::size_t dimension() const { return 4; }
-        const Bounds& bounds() const { return box; }
-        double evaluate(std::span<const double> x) const {
-            double s = 0.0;
-            for (double v : x) {
-                if (v > 0.4) return std::numeric_limits<double>::infinity();
-                s += (v - 0.2) * (v - 0.2);
-            }
-            return s;
-        }
-    };
     const std::string name = GENERATE(from_range(registered_algorithms()));
     INFO(name);
     const Overrides small = small_settings(test_registry().algorithm(name).info, 20);
-    const RunResult r = run_checked(Corner{}, make_algorithm(name, small), evaluations(20000), 4);
+    const RunResult r =
+        run_checked(CornerProblem{0.4, 0.2}, make_algorithm(name, small), evaluations(20000), 4);
     CHECK(r.best_fitness < 1e-2);
 }
 
@@ -59,25 +47,11 @@ TEST_CASE("abc: a colony whose every source is infeasible still moves", "[algori
     // Feasible only where every coordinate is below 0.15 (0.05 % of the box): the 20 initial
     // sources are all infeasible for these seeds, and limit is too large for any scout. Sources
     // that kept their place on a tie would stay infeasible for ever.
-    struct SmallCorner {
-        Bounds box = Bounds::uniform(4, 0.0, 1.0);
-        std::string name() const { return "small-corner"; }
-        std::size_t dimension() const { return 4; }
-        const Bounds& bounds() const { return box; }
-        double evaluate(std::span<const double> x) const {
-            double s = 0.0;
-            for (double v : x) {
-                if (v > 0.15) return std::numeric_limits<double>::infinity();
-                s += v * v;
-            }
-            return s;
-        }
-    };
     const AnyOptimizer abc =
         make_algorithm("abc", {{"population", std::int64_t(20)}, {"limit", std::int64_t(1000000)}});
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         INFO("seed " << seed);
-        const RunResult r = run_checked(SmallCorner{}, abc, evaluations(20000), seed);
+        const RunResult r = run_checked(CornerProblem{0.15, 0.0}, abc, evaluations(20000), seed);
         REQUIRE_FALSE(r.trace.empty());
         CHECK(std::isinf(r.trace.front().best_fitness));  // nothing feasible at the start
         CHECK(r.best_fitness < 1e-2);

@@ -109,15 +109,8 @@ ReferenceCost::ThreatTally ReferenceCost::threat_cost(bool stop_at_collision) co
         tally.band += t.outer - d;
         return false;
     };
-    detail::for_each_near_pair(
-        grid_, threats_.size(), path_.segments(),
-        [&](std::size_t s, double& x0, double& x1, double& y0, double& y1) {
-            x0 = path_.box[s].x_min;
-            x1 = path_.box[s].x_max;
-            y0 = path_.box[s].y_min;
-            y1 = path_.box[s].y_max;
-        },
-        [&](std::size_t t, std::size_t s) { return pair(threats_[t], s); });
+    detail::for_each_near_pair(grid_, threats_.size(), path_,
+                               [&](std::size_t t, std::size_t s) { return pair(threats_[t], s); });
     return tally;
 }
 

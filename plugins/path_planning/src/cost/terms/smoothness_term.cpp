@@ -17,6 +17,9 @@ TermValue SmoothnessTerm::evaluate(const PathGeometry& path, bool, double&) cons
     auto nonzero = [&](std::size_t s) { return path.dx[s] != 0.0 || path.dy[s] != 0.0; };
     double cost = 0.0;
     int before = -1;  // the last segment with a horizontal extent, up to the current vertex
+    // Each segment's climb angle serves the two vertices at its ends: computed once, carried
+    // from one vertex to the next (the same call on the same numbers, so the same bits).
+    double climb2 = points > 2 ? atan2d(path.z[1] - path.z[0], path.horizontal[0]) : 0.0;
     for (std::size_t v = 1; v + 1 < points; ++v) {
         if (nonzero(v - 1)) before = int(v - 1);
         std::size_t after = v;
@@ -31,8 +34,8 @@ TermValue SmoothnessTerm::evaluate(const PathGeometry& path, bool, double&) cons
             const double turn = atan2d(cross, dot);
             if (turn > turn_threshold_) cost += turn_weight_ * turn;
         }
-        const double climb1 = atan2d(path.z[v] - path.z[v - 1], path.horizontal[v - 1]);
-        const double climb2 = atan2d(path.z[v + 1] - path.z[v], path.horizontal[v]);
+        const double climb1 = climb2;
+        climb2 = atan2d(path.z[v + 1] - path.z[v], path.horizontal[v]);
         const double change = std::abs(climb2 - climb1);
         if (change > climb_threshold_) cost += climb_weight_ * change;
     }

@@ -104,15 +104,8 @@ TermValue ThreatTerm::evaluate(const PathGeometry& path, bool stop_early, double
         band += t.outer - d;
         return false;
     };
-    detail::for_each_near_pair(
-        grid_, zones_.size(), path.segments(),
-        [&](std::size_t s, double& x0, double& x1, double& y0, double& y1) {
-            x0 = path.box[s].x_min;
-            x1 = path.box[s].x_max;
-            y0 = path.box[s].y_min;
-            y1 = path.box[s].y_max;
-        },
-        [&](std::size_t t, std::size_t s) { return pair(zones_[t], s); });
+    detail::for_each_near_pair(grid_, zones_.size(), path,
+                               [&](std::size_t t, std::size_t s) { return pair(zones_[t], s); });
     violation += depth;
     if (collisions == 0) return {band, band};
     // Each collision counts the band's edge value (R + D + S) - (R + D) = S.

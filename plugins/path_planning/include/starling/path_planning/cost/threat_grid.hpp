@@ -12,6 +12,8 @@
 // The caller then applies its own exact test to each pair, in the linear scan's order (threats
 // outer, segments inner), so sums come out bit for bit the same.
 
+#include "starling/path_planning/cost/path_geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -166,13 +168,24 @@ class ThreatGrid {
     mutable std::vector<std::uint64_t> pairs_;
 };
 
-// The (threat, segment) pairs of a cost evaluation, threats outer and segments inner, until
-// visit returns true: every pair when `grid` is empty (few threats), else only those the grid
-// finds near each other, in the same order, so that both give the same sums bit for bit.
-template <class SegmentBox, class Visit>
-void for_each_near_pair(const ThreatGrid& grid, std::size_t threats, std::size_t segments,
-                        SegmentBox box, Visit visit) {
-    if (!grid.empty()) return grid.for_each_pair(segments, box, visit);
+// The (threat, segment) pairs of a path, threats outer and segments inner, until visit
+// returns true: every pair when `grid` is empty (few threats), else only those the grid finds
+// near each other (by the segments' bounding boxes), in the same order, so that both give the
+// same sums bit for bit.
+template <class Visit>
+void for_each_near_pair(const ThreatGrid& grid, std::size_t threats, const PathGeometry& path,
+                        Visit visit) {
+    const std::size_t segments = path.segments();
+    if (!grid.empty())
+        return grid.for_each_pair(
+            segments,
+            [&](std::size_t s, double& x0, double& x1, double& y0, double& y1) {
+                x0 = path.box[s].x_min;
+                x1 = path.box[s].x_max;
+                y0 = path.box[s].y_min;
+                y1 = path.box[s].y_max;
+            },
+            visit);
     for (std::size_t t = 0; t < threats; ++t)
         for (std::size_t s = 0; s < segments; ++s)
             if (visit(t, s)) return;
