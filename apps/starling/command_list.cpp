@@ -41,6 +41,7 @@ void print_parameters(const ComponentInfo& info) {
 
 }  // namespace
 
+// Long but flat: the options, then one short loop per kind of component.
 int command_list(const std::vector<std::string>& args, const Registry& registry) {
     // Kinds a plugin defines (the path-planning plugin's cost terms) are listed the same way,
     // under their plural: cost-terms.

@@ -17,6 +17,9 @@
 
 namespace starling::cli {
 
+// Long but linear, and kept in one place on purpose: every rank reads the arguments and the
+// experiment, all agree on one error before any can stop alone (a rank that returned early
+// would leave the others waiting in MPI), then the check, the banner and the run.
 int command_run_mpi(const std::vector<std::string>& args, const Registry& registry) {
     const mpi::Session session;
     const bool root = session.rank() == 0;

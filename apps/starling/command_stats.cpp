@@ -13,8 +13,9 @@ namespace po = boost::program_options;
 
 namespace starling::cli {
 
-int command_stats(const std::vector<std::string>& args, const Registry& registry) {
-    (void)registry;  // statistics read only the results directory
+namespace {
+
+po::options_description stats_options() {
     po::options_description options(
         "starling stats DIR [--reference LABEL] [--format markdown|latex|csv]");
     options.add_options()("help,h", "show this help")(
@@ -37,41 +38,39 @@ int command_stats(const std::vector<std::string>& args, const Registry& registry
         "digits after the decimal point (default: four significant digits); the paper: 0")(
         "caption", po::value<std::string>(), "LaTeX caption (default: experiment name and metric)")(
         "directory", po::value<std::string>(), "the results directory of `starling run`");
-    po::positional_options_description positional;
-    positional.add("directory", 1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-    po::notify(vm);
-    if (vm.count("help") || !vm.count("directory")) {
-        std::cout
-            << "Statistics and tables from a results directory: per problem x algorithm\n"
-               "mean, std, median, min, max and feasible share; the paired t-test (D+ / D- /\n"
-               "N / NA, as in the paper) and the Wilcoxon signed-rank test against a\n"
-               "reference; the Friedman test over problems with Holm's post-hoc procedure.\n"
-               "See docs/experiments.md.\n\n"
-            << options << "\n";
-        return vm.count("help") ? 0 : 2;
-    }
-    const std::filesystem::path directory = vm["directory"].as<std::string>();
+    return options;
+}
+
+// The results read and analysed, with a word on stderr for a torn or unfinished directory.
+struct Analysed {
+    results::ResultSet set;
+    Analysis analysis;
+};
+
+Analysed read_and_analyse(const po::variables_map& vm, const std::filesystem::path& directory) {
     results::ReadOptions read;
     if (vm.count("metric")) read.metric = vm["metric"].as<std::string>();
     if (vm.count("zero-below")) read.zero_below = vm["zero-below"].as<double>();
-    const results::ResultSet set = results::read_results(directory, read);
-    if (set.torn_tail)
+    Analysed a{results::read_results(directory, read), {}};
+    if (a.set.torn_tail)
         std::cerr << "starling stats: dropped a torn last line of runs.jsonl (an interrupted "
                      "run; `starling run --resume` completes it)\n";
-
     AnalysisOptions analysis_options;
     if (vm.count("reference")) analysis_options.reference = vm["reference"].as<std::string>();
     if (vm.count("alpha")) analysis_options.alpha = vm["alpha"].as<double>();
-    const Analysis analysis = analyze(set, analysis_options);
-    if (analysis.missing_runs)
+    a.analysis = analyze(a.set, analysis_options);
+    if (a.analysis.missing_runs)
         std::cerr << fmt::format(
             "starling stats: {} of {} runs are not in {} yet (an unfinished "
             "experiment); the statistics use the runs present\n",
-            analysis.missing_runs, set.runs * set.problems.size() * set.algorithms.size(),
+            a.analysis.missing_runs, a.set.runs * a.set.problems.size() * a.set.algorithms.size(),
             directory.string());
+    return a;
+}
 
+// The tables --table asks for, in the --format asked for.
+void print_tables(const po::variables_map& vm, const Analysed& a) {
+    const Analysis& analysis = a.analysis;
     TableOptions table;
     table.format = parse_table_format(vm["format"].as<std::string>());
     if (vm.count("decimals")) table.decimals = vm["decimals"].as<int>();
@@ -79,15 +78,15 @@ int command_stats(const std::vector<std::string>& args, const Registry& registry
     if (test != "t-test" && test != "wilcoxon")
         throw Error(fmt::format("unknown --test '{}'; expected t-test or wilcoxon", test));
     table.wilcoxon_verdicts = test == "wilcoxon";
-    const std::string name = set.manifest["experiment"].value("name", std::string("experiment"));
+    const std::string name = a.set.manifest["experiment"].value("name", std::string("experiment"));
     const std::string caption_base =
         vm.count("caption")
             ? vm["caption"].as<std::string>()
-            : fmt::format("{}: {} ({} runs each, reference {})", name, analysis.metric, set.runs,
+            : fmt::format("{}: {} ({} runs each, reference {})", name, analysis.metric, a.set.runs,
                           analysis.algorithms[analysis.reference]);
     if (table.format == TableFormat::csv) {
         std::cout << statistics_csv(analysis);
-        return 0;
+        return;
     }
     const std::string which = vm["table"].as<std::string>();
     if (which != "all" && which != "paper" && which != "summary" && which != "tests" &&
@@ -117,6 +116,29 @@ int command_stats(const std::vector<std::string>& args, const Registry& registry
                   << analysis.friedman.note << ").\n";
     else
         section("friedman", caption_base + " -- Friedman ranks and Holm post-hoc", friedman_table);
+}
+
+}  // namespace
+
+int command_stats(const std::vector<std::string>& args, const Registry& registry) {
+    (void)registry;  // statistics read only the results directory
+    const po::options_description options = stats_options();
+    po::positional_options_description positional;
+    positional.add("directory", 1);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+    po::notify(vm);
+    if (vm.count("help") || !vm.count("directory")) {
+        std::cout
+            << "Statistics and tables from a results directory: per problem x algorithm\n"
+               "mean, std, median, min, max and feasible share; the paired t-test (D+ / D- /\n"
+               "N / NA, as in the paper) and the Wilcoxon signed-rank test against a\n"
+               "reference; the Friedman test over problems with Holm's post-hoc procedure.\n"
+               "See docs/experiments.md.\n\n"
+            << options << "\n";
+        return vm.count("help") ? 0 : 2;
+    }
+    print_tables(vm, read_and_analyse(vm, vm["directory"].as<std::string>()));
     return 0;
 }
 

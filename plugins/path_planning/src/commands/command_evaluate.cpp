@@ -15,6 +15,7 @@ namespace po = boost::program_options;
 
 namespace starling::path_planning {
 
+// Long but linear: the options, the problem, the genotype table, then one CSV row per genotype.
 int command_evaluate(const std::vector<std::string>& args, const Registry& registry) {
     po::options_description options("starling evaluate SCENARIO.yaml [options]");
     options.add_options()("help,h", "show this help")(

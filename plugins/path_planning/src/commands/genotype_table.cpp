@@ -38,6 +38,8 @@ std::vector<std::string> genotype_prefixes(const std::string& encoding) {
     return {};
 }
 
+// Long but linear: the header, then each row checked cell by cell, every error naming the
+// file, line and column; split, the checks would lose the context their messages need.
 GenotypeTable read_genotype_table(const std::filesystem::path& file, const std::string& encoding) {
     std::ifstream in(file);
     if (!in) throw Error(fmt::format("genotypes '{}': cannot open the file", file.string()));

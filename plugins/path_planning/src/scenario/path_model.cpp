@@ -130,6 +130,66 @@ void check_endpoint(const PathModel& m, const std::array<double, 3>& p, const Wh
     }
 }
 
+// A threat in the mode's units: its centre `xy` and radius already converted; refused when
+// given in degrees far off the map; its top from the ground at its centre.
+Threat place_threat(const ThreatSpec& spec, std::array<double, 2> xy, double radius,
+                    const PathModel& m, const Where& where) {
+    Threat threat;
+    threat.x = xy[0];
+    threat.y = xy[1];
+    threat.radius = radius;
+    if (spec.geographic) {
+        // A centre given in degrees far off the map is a mistake (latitude and longitude
+        // swapped, a sign lost), not a threat: it could not touch the path.
+        const double dx = std::max({m.x_min - threat.x, 0.0, threat.x - m.x_max});
+        const double dy = std::max({m.y_min - threat.y, 0.0, threat.y - m.y_max});
+        if (std::hypot(dx, dy) > threat.radius)
+            throw ConfigError(
+                where,
+                fmt::format("threat at latitude {:.8f}, longitude {:.8f} (map {:.6g}, {:.6g} "
+                            "{}) lies outside the {} by more than its radius",
+                            spec.geographic->latitude, spec.geographic->longitude, threat.x,
+                            threat.y, m.xy_unit(),
+                            m.terrain->origin().kind == TerrainKind::dem ? "DEM" : "map"));
+    }
+    threat.height = spec.height;
+    if (spec.height) {
+        // The ground at the centre, with the centre clamped onto the map.
+        const double cx = std::clamp(threat.x, m.x_min, m.x_max);
+        const double cy = std::clamp(threat.y, m.y_min, m.y_max);
+        threat.top = m.ground(cx, cy).value_or(0.0) + *spec.height;
+    }
+    return threat;
+}
+
+// The map's limits in the mode's units (reference: [1, columns] x [1, rows] pixels).
+void set_map_limits(PathModel& m, const Terrain& t) {
+    if (m.mode == CostMode::reference) {
+        m.x_min = 1.0;
+        m.x_max = double(t.columns());
+        m.y_min = 1.0;
+        m.y_max = double(t.rows());
+    } else {
+        m.x_min = 0.0;
+        m.x_max = t.width();
+        m.y_min = 0.0;
+        m.y_max = t.depth();
+    }
+}
+
+// The cost's constants in the mode's units. Reference mode's are already in pixels (the public
+// code's); a scenario's own are in its units.
+void apply_cost_settings(PathModel& m, const CostSettings& c, const UnitConversion& convert) {
+    const bool reference = m.mode == CostMode::reference;
+    m.drone_size = reference ? c.drone_size : convert.length(c.drone_size);
+    m.danger_distance = reference ? c.danger_distance : convert.length(c.danger_distance);
+    m.turn_weight = c.turn_weight;
+    m.climb_weight = c.climb_weight;
+    m.turn_threshold = c.turn_threshold;
+    m.climb_threshold = c.climb_threshold;
+    m.ground_clearance = c.ground_clearance.value_or(m.drone_size);
+}
+
 }  // namespace
 
 std::optional<double> PathModel::ground(double x, double y) const {
@@ -216,17 +276,7 @@ std::shared_ptr<const PathModel> build_path_model(const Scenario& s, std::option
     const Terrain& t = *m->terrain;
     const UnitConversion convert(s, m->mode, t);
 
-    if (m->mode == CostMode::reference) {
-        m->x_min = 1.0;
-        m->x_max = double(t.columns());
-        m->y_min = 1.0;
-        m->y_max = double(t.rows());
-    } else {
-        m->x_min = 0.0;
-        m->x_max = t.width();
-        m->y_min = 0.0;
-        m->y_max = t.depth();
-    }
+    set_map_limits(*m, t);
     GeographicInput geographic(t, m->mode, s.file.string());
     const auto place = [&](double x, double y, const std::optional<GeographicPoint>& given,
                            const std::string& key) {
@@ -240,47 +290,13 @@ std::shared_ptr<const PathModel> build_path_model(const Scenario& s, std::option
     m->altitude_max = s.altitude_max;
 
     const CostSettings c = m->mode == CostMode::reference ? reference_cost_settings() : s.cost;
-    // Reference mode's constants are already in pixels (the public code's); a scenario's own
-    // are in its units.
-    m->drone_size = m->mode == CostMode::reference ? c.drone_size : convert.length(c.drone_size);
-    m->danger_distance =
-        m->mode == CostMode::reference ? c.danger_distance : convert.length(c.danger_distance);
-    m->turn_weight = c.turn_weight;
-    m->climb_weight = c.climb_weight;
-    m->turn_threshold = c.turn_threshold;
-    m->climb_threshold = c.climb_threshold;
-    m->ground_clearance = c.ground_clearance.value_or(m->drone_size);
+    apply_cost_settings(*m, c, convert);
 
     for (std::size_t i = 0; i < s.threats.size(); ++i) {
         const ThreatSpec& spec = s.threats[i];
         const std::string key = fmt::format("threats[{}]", i);
-        Threat threat;
-        const auto xy = place(spec.x, spec.y, spec.geographic, key);
-        threat.x = xy[0];
-        threat.y = xy[1];
-        threat.radius = convert.length(spec.radius);
-        if (spec.geographic) {
-            // A centre given in degrees far off the map is a mistake (latitude and longitude
-            // swapped, a sign lost), not a threat: it could not touch the path.
-            const double dx = std::max({m->x_min - threat.x, 0.0, threat.x - m->x_max});
-            const double dy = std::max({m->y_min - threat.y, 0.0, threat.y - m->y_max});
-            if (std::hypot(dx, dy) > threat.radius)
-                throw ConfigError(
-                    {s.file.string(), key},
-                    fmt::format("threat at latitude {:.8f}, longitude {:.8f} (map {:.6g}, {:.6g} "
-                                "{}) lies outside the {} by more than its radius",
-                                spec.geographic->latitude, spec.geographic->longitude, threat.x,
-                                threat.y, m->xy_unit(),
-                                t.origin().kind == TerrainKind::dem ? "DEM" : "map"));
-        }
-        threat.height = spec.height;
-        if (spec.height) {
-            // The ground at the centre, with the centre clamped onto the map.
-            const double cx = std::clamp(threat.x, m->x_min, m->x_max);
-            const double cy = std::clamp(threat.y, m->y_min, m->y_max);
-            threat.top = m->ground(cx, cy).value_or(0.0) + *spec.height;
-        }
-        m->threats.push_back(threat);
+        m->threats.push_back(place_threat(spec, place(spec.x, spec.y, spec.geographic, key),
+                                          convert.length(spec.radius), *m, {s.file.string(), key}));
     }
 
     check_endpoint(*m, m->start, {s.file.string(), "start"}, s.start.geographic);

@@ -280,6 +280,8 @@ CostSettings parse_cost(const YAML::Node& node, const Where& where) {
 
 }  // namespace
 
+// Long but flat: the top-level keys in the order docs/scenarios.md gives them, each read by
+// its own function or in a few lines.
 Scenario load_scenario(const std::filesystem::path& path) {
     const fs::path file = fs::absolute(path).lexically_normal();
     const Where top{file.string(), ""};

@@ -241,20 +241,12 @@ std::size_t finish_heights(std::vector<float>& values, float fill, const DemOpti
     return filled;
 }
 
-std::shared_ptr<const Terrain> read_dem(const fs::path& file, const DemOptions& options) {
-    ensure_gdal_registered();
-    QuietGdalErrors quiet;
-    Dataset dataset(GDALDataset::Open(file.string().c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
-    if (!dataset) fail(file, "cannot be read as a raster: " + QuietGdalErrors::last_message());
-    const int band_index = choose_band(*dataset, options, file);
-    const OGRSpatialReference* srs = dataset->GetSpatialRef();
+// A CRS must be there, and be geographic or projected in metres; true when geographic.
+bool check_crs(const OGRSpatialReference* srs, const fs::path& file) {
     if (!srs || srs->IsEmpty())
         fail(file,
              "has no coordinate reference system (CRS), so its pixel size and place are unknown; "
              "assign one (e.g. gdal_edit.py -a_srs EPSG:XXXX)");
-    GeoTransform gt{};
-    if (dataset->GetGeoTransform(gt.data()) != CE_None)
-        fail(file, "has no geotransform (pixel size and position)");
     const bool geographic = srs->IsGeographic();
     if (!geographic && !srs->IsProjected())
         fail(file, "its CRS is neither projected nor geographic");
@@ -266,6 +258,79 @@ std::shared_ptr<const Terrain> read_dem(const fs::path& file, const DemOptions& 
                                    "metric CRS (e.g. gdalwarp -t_srs EPSG:XXXX)",
                                    unit_name ? unit_name : "?"));
     }
+    return geographic;
+}
+
+// The heights on a north-up metric grid, warped by GDAL from a geographic or rotated raster.
+struct WarpedGrid {
+    std::vector<float> values;
+    std::size_t columns = 0, rows = 0;
+    GeoTransform geotransform{};
+    std::string crs_wkt;
+};
+
+WarpedGrid warp_to_metric_grid(GDALDataset& dataset, int band_index, const OGRSpatialReference& srs,
+                               const GeoTransform& source_gt, const std::string& source_crs_wkt,
+                               const fs::path& file) {
+    WarpedGrid out;
+    out.crs_wkt = source_crs_wkt;
+    if (srs.IsGeographic()) {
+        const double cx = double(dataset.GetRasterXSize()) / 2.0;
+        const double cy = double(dataset.GetRasterYSize()) / 2.0;
+        // Geographic rasters hold longitude along X and latitude along Y.
+        const auto& gt = source_gt;
+        const GeographicPoint centre{gt[3] + cx * gt[4] + cy * gt[5],
+                                     gt[0] + cx * gt[1] + cy * gt[2]};
+        OGRSpatialReference geographic_crs;
+        geographic_crs.CopyGeogCSFrom(&srs);
+        out.crs_wkt = local_transverse_mercator_wkt(centre, to_wkt(geographic_crs));
+    }
+    Dataset band_copy;
+    GDALDataset* input = &dataset;
+    if (dataset.GetRasterCount() != 1) {
+        band_copy = single_band(dataset, band_index, file);
+        input = band_copy.get();
+    }
+    const Dataset warped = warp(*input, out.crs_wkt, file);
+    warped->GetGeoTransform(out.geotransform.data());
+    if (!north_up(out.geotransform)) fail(file, "the warped grid is not north-up (GDAL)");
+    out.columns = std::size_t(warped->GetRasterXSize());
+    out.rows = std::size_t(warped->GetRasterYSize());
+    if (double(out.columns) * double(out.rows) > max_dem_pixels)
+        fail(file, fmt::format("warped to a metric grid it has {} x {} pixels, more than "
+                               "{:.4g}; crop or coarsen it first",
+                               out.columns, out.rows, max_dem_pixels));
+    out.values.resize(out.columns * out.rows);
+    if (warped->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, int(out.columns), int(out.rows),
+                                           out.values.data(), int(out.columns), int(out.rows),
+                                           GDT_Float32, 0, 0, nullptr) != CE_None)
+        fail(file, "cannot read its warped pixels: " + QuietGdalErrors::last_message());
+    return out;
+}
+
+// A metric pixel is between a millimetre and 100 km, and at most 1000 times longer one way than
+// the other: anything else is a broken geotransform, whose map the path costs would sample at
+// absurd counts (found by fuzzing: fuzz/regressions/dem_loader/).
+void check_pixel_spacing(double spacing_x, double spacing_y, const fs::path& file) {
+    if (!(spacing_x >= 1e-3 && spacing_x <= 1e5 && spacing_y >= 1e-3 && spacing_y <= 1e5 &&
+          spacing_x <= 1e3 * spacing_y && spacing_y <= 1e3 * spacing_x))
+        fail(file, fmt::format("its pixels are {:.6g} x {:.6g} m: a DEM's pixel is between 1 mm "
+                               "and 100 km and at most 1000 times longer one way than the "
+                               "other; its geotransform is broken",
+                               spacing_x, spacing_y));
+}
+
+std::shared_ptr<const Terrain> read_dem(const fs::path& file, const DemOptions& options) {
+    ensure_gdal_registered();
+    QuietGdalErrors quiet;
+    Dataset dataset(GDALDataset::Open(file.string().c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+    if (!dataset) fail(file, "cannot be read as a raster: " + QuietGdalErrors::last_message());
+    const int band_index = choose_band(*dataset, options, file);
+    const OGRSpatialReference* srs = dataset->GetSpatialRef();
+    const bool geographic = check_crs(srs, file);
+    GeoTransform gt{};
+    if (dataset->GetGeoTransform(gt.data()) != CE_None)
+        fail(file, "has no geotransform (pixel size and position)");
     check_geotransform(gt, options, file);
     const std::size_t source_columns = std::size_t(dataset->GetRasterXSize());
     SourceHeights source = read_source(*dataset, band_index, file);
@@ -282,47 +347,20 @@ std::shared_ptr<const Terrain> read_dem(const fs::path& file, const DemOptions& 
     origin.file = geo.source_file;
     origin.nodata_replaced = source.nodata;
 
-    Dataset warped;
-    Dataset band_copy;
     std::vector<float> values;
     std::size_t columns = source_columns;
     std::size_t rows = std::size_t(dataset->GetRasterYSize());
     bool metric = !geographic && north_up(gt);
     if (options.grid == DemGrid::metric && !metric) {
-        std::string target = geo.source_crs_wkt;
-        if (geographic) {
-            const double cx = double(dataset->GetRasterXSize()) / 2.0;
-            const double cy = double(dataset->GetRasterYSize()) / 2.0;
-            // Geographic rasters hold longitude along X and latitude along Y.
-            const GeographicPoint centre{gt[3] + cx * gt[4] + cy * gt[5],
-                                         gt[0] + cx * gt[1] + cy * gt[2]};
-            OGRSpatialReference geographic_crs;
-            geographic_crs.CopyGeogCSFrom(srs);
-            target = local_transverse_mercator_wkt(centre, to_wkt(geographic_crs));
-        }
-        GDALDataset* input = dataset.get();
-        if (dataset->GetRasterCount() != 1) {
-            band_copy = single_band(*dataset, band_index, file);
-            input = band_copy.get();
-        }
-        warped = warp(*input, target, file);
-        GDALDataset* grid = warped.get();
-        grid->GetGeoTransform(gt.data());
-        if (!north_up(gt)) fail(file, "the warped grid is not north-up (GDAL)");
-        columns = std::size_t(grid->GetRasterXSize());
-        rows = std::size_t(grid->GetRasterYSize());
-        if (double(columns) * double(rows) > max_dem_pixels)
-            fail(file, fmt::format("warped to a metric grid it has {} x {} pixels, more than "
-                                   "{:.4g}; crop or coarsen it first",
-                                   columns, rows, max_dem_pixels));
-        values.resize(columns * rows);
-        if (grid->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, int(columns), int(rows), values.data(),
-                                             int(columns), int(rows), GDT_Float32, 0, 0,
-                                             nullptr) != CE_None)
-            fail(file, "cannot read its warped pixels: " + QuietGdalErrors::last_message());
+        WarpedGrid grid =
+            warp_to_metric_grid(*dataset, band_index, *srs, gt, geo.source_crs_wkt, file);
+        values = std::move(grid.values);
+        columns = grid.columns;
+        rows = grid.rows;
+        gt = grid.geotransform;
         metric = true;
         geo.warped = true;
-        geo.crs_wkt = target;
+        geo.crs_wkt = grid.crs_wkt;
     } else {
         values = std::move(source.values);
         if (metric) geo.crs_wkt = geo.source_crs_wkt;
@@ -330,21 +368,11 @@ std::shared_ptr<const Terrain> read_dem(const fs::path& file, const DemOptions& 
     // Holes are filled only with the height the scenario asked for. Pixels a warp adds outside
     // the source's footprint (its corners) read as that height, or else as the DEM's lowest.
     const float fill = float(options.nodata_height.value_or(double(source.lowest)));
-    const std::size_t filled = finish_heights(values, fill, options, origin.negative_replaced);
-    origin.filled = filled;
+    origin.filled = finish_heights(values, fill, options, origin.negative_replaced);
     const double spacing_x = metric ? gt[1] : std::hypot(gt[1], gt[4]);
     const double spacing_y = metric ? -gt[5] : std::hypot(gt[2], gt[5]);
-    // A metric pixel is between a millimetre and 100 km, and at most 1000 times longer one way
-    // than the other: anything else is a broken geotransform, whose map the path costs would
-    // sample at absurd counts (found by fuzzing: fuzz/regressions/dem_loader/).
-    if (metric &&
-        !(spacing_x >= 1e-3 && spacing_x <= 1e5 && spacing_y >= 1e-3 && spacing_y <= 1e5 &&
-          spacing_x <= 1e3 * spacing_y && spacing_y <= 1e3 * spacing_x))
-        fail(file, fmt::format("its pixels are {:.6g} x {:.6g} m: a DEM's pixel is between 1 mm "
-                               "and 100 km and at most 1000 times longer one way than the "
-                               "other; its geotransform is broken",
-                               spacing_x, spacing_y));
     if (metric) {
+        check_pixel_spacing(spacing_x, spacing_y, file);
         geo.geotransform = gt;
         geo.origin_easting = gt[0] + 0.5 * gt[1];
         geo.origin_northing = gt[3] + (double(rows) - 0.5) * gt[5];

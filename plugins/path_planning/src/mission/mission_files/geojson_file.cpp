@@ -29,6 +29,7 @@ json optional_number(const std::optional<double>& v) {
 
 }  // namespace
 
+// Long but flat: one block per kind of feature (path, home, waypoints, threats).
 std::string geojson_text(const Mission& mission) {
     json features = json::array();
 

@@ -105,6 +105,8 @@ std::string xml_text(const std::string& in) {
 
 }  // namespace
 
+// Long but flat: libkml's DOM is built element by element, one block per folder of the file
+// (path, waypoints, threats), as the file reads.
 std::string kml_text(const Mission& mission) {
     kmldom::DocumentPtr document = factory().CreateDocument();
     document->set_name(xml_text(mission.name));
