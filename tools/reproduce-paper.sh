@@ -32,31 +32,48 @@ timing="$out/timing.md"
 } > "$timing"
 
 tables="1 2 3 1-safe 2-safe 3-safe"
+# The statistics of a table are made in the background while the next table runs: the runs
+# are the long part, and they need not wait for the tables of the one before.
+statistics() {
+    dir="$out/table$1"
+    case "$1" in
+        *-safe) units="safe mode, metres" ;;
+        *) units="the paper's units" ;;
+    esac
+    "$STARLING" stats "$dir" --table paper --decimals 0 > "$out/table$1.md"
+    "$STARLING" stats "$dir" --table paper --decimals 0 --format latex \
+        --caption "Fitness values, table ${1%-safe} of Phung and Ha (2021), reproduced ($units)" \
+        > "$out/table$1.tex"
+    "$STARLING" stats "$dir" > "$out/table$1-statistics.md"
+}
+pids=""
 for table in $tables; do
-    dir="$out/table$table"
+    start=$(date +%s)
+    "$STARLING" run "$here/configs/experiments/paper-table$table.yaml" --out "$out/table$table" \
+        --threads "$threads" --resume
+    end=$(date +%s)
+    echo "- table $table: $((end - start)) s this session (runs done earlier in $out/table$table not counted)" >> "$timing"
+    statistics "$table" &
+    pids="$pids $!"
+done
+status=0
+for pid in $pids; do wait "$pid" || status=1; done
+[ "$status" -eq 0 ] || { echo "reproduce-paper: starling stats failed (see above)" >&2; exit 1; }
+echo "- tables ready: $(date -u +%Y-%m-%dT%H:%M:%SZ)" >> "$timing"
+for table in $tables; do
     case "$table" in
         *-safe) units="safe mode, metres" ;;
         *) units="the paper's units" ;;
     esac
-    start=$(date +%s)
-    "$STARLING" run "$here/configs/experiments/paper-table$table.yaml" --out "$dir" \
-        --threads "$threads" --resume
-    end=$(date +%s)
-    echo "- table $table: $((end - start)) s this session (runs done earlier in $dir not counted)" >> "$timing"
-    "$STARLING" stats "$dir" --table paper --decimals 0 > "$out/table$table.md"
-    "$STARLING" stats "$dir" --table paper --decimals 0 --format latex \
-        --caption "Fitness values, table ${table%-safe} of Phung and Ha (2021), reproduced ($units)" \
-        > "$out/table$table.tex"
-    "$STARLING" stats "$dir" > "$out/table$table-statistics.md"
     echo
-    echo "== table $table ($units, $dir) =="
+    echo "== table $table ($units, $out/table$table) =="
     cat "$out/table$table.md"
 done
-echo "- finished: $(date -u +%Y-%m-%dT%H:%M:%SZ)" >> "$timing"
 
 if "$STARLING" report --help > /dev/null 2>&1; then
     for table in $tables; do "$STARLING" report "$out/table$table" --quiet || true; done
 fi
+echo "- finished (reports included): $(date -u +%Y-%m-%dT%H:%M:%SZ)" >> "$timing"
 echo
 echo "tables: $out/table{1,2,3}{,-safe}.md and .tex; full statistics: $out/table*-statistics.md;"
 echo "timing: $timing"
