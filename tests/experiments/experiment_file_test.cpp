@@ -122,6 +122,9 @@ TEST_CASE("bad experiment files name the file, the key and what was expected",
                         "algorithms: [pso]\n"),
                Catch::Contains("problems[0].termination.evaluations") &&
                    Catch::Contains("whole number >= 1"));
+    CHECK_THAT(error_of("termination: {evaluations: 2e107}\nproblems: [quadratic]\n"
+                        "algorithms: [pso]\n"),
+               Catch::Contains("termination.evaluations") && Catch::Contains("2^53"));
     CHECK_THAT(error_of("problems: [quadratic]\nalgorithms: [{name: pso, population: 1}]\n"),
                Catch::Contains("algorithms[0].population") && Catch::Contains("out of range"));
     CHECK_THAT(error_of("problems: [quadratic]\nalgorithms: [{name: pso, popsize: 10}]\n"),

@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace starling {
@@ -133,8 +134,13 @@ Termination parse_termination(const YAML::Node& node, const ConfigLocation& wher
     auto positive_count = [&](const char* key) {
         const auto w = where.child(key);
         const double v = number<double>(node[key], w, "a whole number");
-        if (v < 1 || v != double(std::uint64_t(v)))
-            throw ConfigError(w, fmt::format("expected a whole number >= 1, got {}", v));
+        // Up to 2^53, where a double still holds every whole number (and far beyond any run);
+        // checked before the conversion, which is undefined for a value out of its range
+        // (found by fuzzing: fuzz/regressions/experiment_reader/huge-evaluations.yaml).
+        constexpr double largest = 9007199254740992.0;
+        if (!(v >= 1 && v <= largest) || v != std::floor(v))
+            throw ConfigError(
+                w, fmt::format("expected a whole number >= 1 (at most 2^53), got {}", v));
         return std::uint64_t(v);
     };
     if (node["evaluations"]) t.evaluations = positive_count("evaluations");
