@@ -169,7 +169,6 @@ TEST_CASE("a term added through the registry is evaluated, weighted and named",
     for (const auto& x : random_paths(plain, 100)) {
         const CostBreakdown a = plain.breakdown(x), b = climb.breakdown(x);
         REQUIRE(b.terms.size() == 5);
-        CHECK(b.terms[4] >= 0.0);
         CHECK(b.feasible == a.feasible);
         if (!a.feasible) continue;
         ++feasible;

@@ -23,33 +23,10 @@ namespace {
 using yaml::check_keys;
 using yaml::key_text;
 using yaml::number;
+using yaml::read_parameters;
 using yaml::require_map;
 using yaml::scalar;
 using yaml::whole_number;
-
-// Splits a component's YAML map into its reserved keys and its parameters, converting each
-// parameter to the type its spec asks for.
-std::map<std::string, ParameterValue> read_parameters(const YAML::Node& node,
-                                                      const ComponentInfo& info,
-                                                      const std::set<std::string>& reserved,
-                                                      const ConfigLocation& where) {
-    std::map<std::string, ParameterValue> given;
-    for (const auto& kv : node) {
-        const std::string key = key_text(kv.first, where);
-        if (reserved.count(key)) continue;
-        const ParameterSpec* spec = info.find(key);
-        if (!spec) {
-            std::vector<std::string> names(reserved.begin(), reserved.end());
-            for (const auto& p : info.parameters)
-                names.push_back(p.name);
-            throw ConfigError(where.child(key),
-                              fmt::format("'{}' has no parameter '{}'; expected one of: {}",
-                                          info.name, key, fmt::join(names, ", ")));
-        }
-        given[key] = parameter_from_yaml(*spec, kv.second, where.child(key));
-    }
-    return given;
-}
 
 std::string component_name(const YAML::Node& node, const ConfigLocation& where) {
     if (node.IsScalar()) return node.Scalar();

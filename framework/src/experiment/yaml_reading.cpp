@@ -94,4 +94,26 @@ std::uint64_t whole_number(const YAML::Node& node, const ConfigLocation& where,
     return value;
 }
 
+std::map<std::string, ParameterValue> read_parameters(const YAML::Node& node,
+                                                      const ComponentInfo& info,
+                                                      const std::set<std::string>& reserved,
+                                                      const ConfigLocation& where) {
+    std::map<std::string, ParameterValue> given;
+    for (const auto& kv : node) {
+        const std::string key = key_text(kv.first, where);
+        if (reserved.count(key)) continue;
+        const ParameterSpec* spec = info.find(key);
+        if (!spec) {
+            std::vector<std::string> names(reserved.begin(), reserved.end());
+            for (const auto& p : info.parameters)
+                names.push_back(p.name);
+            throw ConfigError(where.child(key),
+                              fmt::format("'{}' has no parameter '{}'; expected one of: {}",
+                                          info.name, key, fmt::join(names, ", ")));
+        }
+        given[key] = parameter_from_yaml(*spec, kv.second, where.child(key));
+    }
+    return given;
+}
+
 }  // namespace starling::yaml

@@ -4,6 +4,7 @@
 // expected. None lets a yaml-cpp exception out; each turns it into a ConfigError.
 
 #include "starling/core/error.hpp"
+#include "starling/core/parameters.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -52,5 +53,12 @@ double finite_real(const YAML::Node& node, const ConfigLocation& where, Range ra
 // through double).
 std::uint64_t whole_number(const YAML::Node& node, const ConfigLocation& where,
                            std::uint64_t minimum);
+
+// A component's YAML map without its reserved keys (name, label, ...), each parameter converted
+// to the type its spec asks for; an unknown key is refused naming it and the valid ones.
+std::map<std::string, ParameterValue> read_parameters(const YAML::Node& node,
+                                                      const ComponentInfo& info,
+                                                      const std::set<std::string>& reserved,
+                                                      const ConfigLocation& where);
 
 }  // namespace starling::yaml

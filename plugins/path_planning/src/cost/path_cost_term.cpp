@@ -101,28 +101,9 @@ std::string known_terms(const Registry& registry) {
 
 ParameterSet term_parameters(const CostTermEntry& entry, const YAML::Node& node,
                              const ConfigLocation& where) {
-    std::map<std::string, ParameterValue> given;
-    if (node && !node.IsNull()) {
-        if (!node.IsMap()) throw ConfigError(where, "expected a map of the term's parameters");
-        for (const auto& item : node) {
-            const std::string key = yaml::key_text(item.first, where);
-            const ParameterSpec* spec = entry.info.find(key);
-            if (!spec) {
-                std::vector<std::string> names;
-                for (const ParameterSpec& p : entry.info.parameters)
-                    names.push_back(p.name);
-                throw ConfigError(
-                    where.child(key),
-                    fmt::format("cost term '{}' has no parameter '{}'; its "
-                                "parameters: {}",
-                                entry.info.name, key,
-                                names.empty() ? std::string("(none)")
-                                              : fmt::format("{}", fmt::join(names, ", "))));
-            }
-            given[key] = parameter_from_yaml(*spec, item.second, where.child(key));
-        }
-    }
-    return resolve_parameters(entry.info, given, where);
+    if (!node || node.IsNull() || node.IsScalar()) return resolve_parameters(entry.info, {}, where);
+    return resolve_parameters(entry.info, yaml::read_parameters(node, entry.info, {"name"}, where),
+                              where);
 }
 
 }  // namespace

@@ -234,12 +234,7 @@ std::vector<TermRequest> parse_terms(const YAML::Node& node, const Where& where)
         }
         require_map(entry, at);
         if (!entry["name"]) throw ConfigError(at, "a cost term needs 'name'");
-        YAML::Node parameters(YAML::NodeType::Map);
-        for (const auto& item : entry) {
-            const std::string key = yaml::key_text(item.first, at);
-            if (key != "name") parameters[key] = item.second;
-        }
-        out.push_back({yaml::scalar(entry["name"], at.child("name")), parameters, at});
+        out.push_back({yaml::scalar(entry["name"], at.child("name")), entry, at});
     }
     return out;
 }

@@ -63,7 +63,7 @@ struct ThreatSpec {
 // terms when the model is built (path_path_cost_term.hpp).
 struct TermRequest {
     std::string name;
-    YAML::Node parameters;  // the entry's other keys (a map), or null
+    YAML::Node parameters;  // the entry (a map: its keys but `name` are the parameters), or null
     ConfigLocation where;
 };
 struct WeightRequest {
