@@ -39,6 +39,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# SLEEF (Debian's libsleef-dev) ships a pkg-config file, no CMake package.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 # MPI is optional: without it everything builds, and `starling run --shard` still splits an
 # experiment for a batch scheduler.
 set(STARLING_MPI_FOUND OFF)

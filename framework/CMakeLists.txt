@@ -31,15 +31,26 @@ add_library(starling_core SHARED
   src/core/encodings/spherical_chain.cpp
   src/core/encodings/hyperspherical.cpp
   src/core/encodings/register.cpp
+  src/core/vector_math.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
+# Vector sines and cosines (SLEEF's deterministic functions, starling/core/vector_math.hpp): on
+# x86-64 one file per vector width, each compiled for its instruction set and called only where
+# the processor has it; elsewhere SLEEF's portable scalar function.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(starling_core PRIVATE src/core/vector_math_avx.cpp src/core/vector_math_avx512.cpp)
+  set_source_files_properties(src/core/vector_math_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
+  set_source_files_properties(src/core/vector_math_avx512.cpp PROPERTIES COMPILE_OPTIONS -mavx512f)
+  set_source_files_properties(src/core/vector_math.cpp PROPERTIES
+                              COMPILE_DEFINITIONS STARLING_X86_VECTOR_MATH=1)
+endif()
 target_include_directories(starling_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(starling_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt yaml-cpp Threads::Threads
-  PRIVATE starling_warnings ${CMAKE_DL_LIBS})
+  PRIVATE starling_warnings PkgConfig::SLEEF ${CMAKE_DL_LIBS})
 target_compile_features(starling_core PUBLIC cxx_std_20)
 
 add_library(starling_experiment SHARED

@@ -4,6 +4,7 @@
 
 #include "starling/core/error.hpp"
 #include "starling/core/plugin_loader.hpp"
+#include "starling/core/vector_math.hpp"
 #include "starling/core/version.hpp"
 #ifdef STARLING_HAVE_MPI
 #include "starling/mpi_session.hpp"
@@ -111,6 +112,9 @@ int main(int argc, char** argv) {
 #else
         fmt::print("MPI: not built in (use --shard I/N and starling merge)\n");
 #endif
+        // Which vector unit the sines and cosines use; the results are the same on all of them.
+        fmt::print("vector sincos: {} (SLEEF, the same bits on every width)\n",
+                   starling::vector_math::name(starling::vector_math::selected_width()));
         return 0;
     }
     const std::string command = args[0];

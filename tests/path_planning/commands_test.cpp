@@ -7,40 +7,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
 #include <cstdlib>
 #include <fstream>
 
 using namespace starling;
 using starling::testing::agrees;
-
-namespace {
-
-struct Outcome {
-    int status = -1;
-    std::string out;
-    std::string err;
-};
-
-std::string slurp(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-Outcome run_starling(const std::string& arguments, const testing::TemporaryFolder& folder) {
-    const auto out = folder.path() / "stdout.txt", err = folder.path() / "stderr.txt";
-    const std::string command = std::string("cd '") + STARLING_SOURCE_DIR + "' && '" +
-                                STARLING_EXECUTABLE + "' " + arguments + " > '" + out.string() +
-                                "' 2> '" + err.string() + "'";
-    const int raw = std::system(command.c_str());
-    Outcome o;
-    o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    o.out = slurp(out);
-    o.err = slurp(err);
-    return o;
-}
-
-}  // namespace
+using starling::testing::Outcome;
+using starling::testing::run_starling;
+using starling::testing::slurp;
 
 TEST_CASE("starling evaluate reproduces the reference CSV", "[path_planning][commands]") {
     const auto csv = testing::require_shared_file("data/reference/spso_reference_costs_dev.csv");

@@ -1,9 +1,13 @@
 #pragma once
-// Helpers for the path-planning tests: temporary folders, small files, CSV tables.
+// Helpers for the path-planning tests: temporary folders, small files, CSV tables, running the
+// `starling` executable.
 
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -90,6 +94,34 @@ inline bool agrees(double value, double expected, double relative = 1e-9) {
 
 inline std::filesystem::path source_path(const std::string& relative) {
     return std::filesystem::path(STARLING_SOURCE_DIR) / relative;
+}
+
+inline std::string slurp(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// What one run of the `starling` executable gave: its exit status and what it printed.
+struct Outcome {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+// Runs `starling ARGUMENTS` from the source folder, as a user does, with `environment` (e.g.
+// "NAME=value OTHER=value") set for it.
+inline Outcome run_starling(const std::string& arguments, const TemporaryFolder& folder,
+                            const std::string& environment = "") {
+    const auto out = folder.path() / "stdout.txt", err = folder.path() / "stderr.txt";
+    const std::string command = std::string("cd '") + STARLING_SOURCE_DIR + "' && env " +
+                                environment + " '" + STARLING_EXECUTABLE + "' " + arguments +
+                                " > '" + out.string() + "' 2> '" + err.string() + "'";
+    const int raw = std::system(command.c_str());
+    Outcome o;
+    o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    o.out = slurp(out);
+    o.err = slurp(err);
+    return o;
 }
 
 }  // namespace starling::testing

@@ -1,8 +1,10 @@
 #include "starling/core/encodings/hyperspherical.hpp"
 
 #include "starling/core/error.hpp"
+#include "starling/core/vector_math.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -47,10 +49,18 @@ void Hyperspherical::decode(std::span<const double> g, std::span<double> x) cons
     }
     const double r = g[0];
     double sines = 1.0;  // product of sin(theta_1) .. sin(theta_{i-1})
-    for (std::size_t i = 0; i + 1 < d; ++i) {
-        const double theta = g[i + 1];
-        x[i] = centre_[Eigen::Index(i)] + r * sines * std::cos(theta);
-        sines *= std::sin(theta);
+    // The angles' sines and cosines a block at a time on the vector units (vector_math.hpp).
+    constexpr std::size_t block = 32;
+    std::array<double, block> sin_theta, cos_theta;
+    for (std::size_t first = 0; first + 1 < d; first += block) {
+        const std::size_t count = std::min(block, d - 1 - first);
+        vector_math::sincos(g.subspan(first + 1, count), std::span(sin_theta.data(), count),
+                            std::span(cos_theta.data(), count));
+        for (std::size_t j = 0; j < count; ++j) {
+            const std::size_t i = first + j;
+            x[i] = centre_[Eigen::Index(i)] + r * sines * cos_theta[j];
+            sines *= sin_theta[j];
+        }
     }
     x[d - 1] = centre_[Eigen::Index(d - 1)] + r * sines;
     decision_.clamp(x);

@@ -1,6 +1,9 @@
 #include "starling/core/encodings/phase_angle.hpp"
 
+#include "starling/core/vector_math.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -12,11 +15,20 @@ PhaseAngle::PhaseAngle(const EncodingContext& context)
                                 std::numbers::pi / 2)) {}
 
 void PhaseAngle::decode(std::span<const double> g, std::span<double> x) const {
-    for (std::size_t i = 0; i < g.size(); ++i) {
-        const double lo = decision_.lower[Eigen::Index(i)];
-        const double hi = decision_.upper[Eigen::Index(i)];
-        // sin can overshoot 1 by an ulp nowhere, but rounding in the sum can: clamp to be exact.
-        x[i] = std::clamp(0.5 * ((hi - lo) * std::sin(g[i]) + hi + lo), lo, hi);
+    // The sines of a block at a time on the vector units (vector_math.hpp; the cosines come
+    // along for free).
+    constexpr std::size_t block = 32;
+    std::array<double, block> sines, cosines;
+    for (std::size_t first = 0; first < g.size(); first += block) {
+        const std::size_t count = std::min(block, g.size() - first);
+        vector_math::sincos(g.subspan(first, count), std::span(sines.data(), count),
+                            std::span(cosines.data(), count));
+        for (std::size_t j = 0; j < count; ++j) {
+            const auto i = Eigen::Index(first + j);
+            const double lo = decision_.lower[i], hi = decision_.upper[i];
+            // sin never overshoots 1, but rounding in the sum can: clamp to be exact.
+            x[first + j] = std::clamp(0.5 * ((hi - lo) * sines[j] + hi + lo), lo, hi);
+        }
     }
 }
 

@@ -1,10 +1,12 @@
 #include "starling/core/encodings/spherical_chain.hpp"
 
 #include "starling/core/error.hpp"
+#include "starling/core/vector_math.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -79,36 +81,43 @@ void SphericalChain::decode(std::span<const double> g, std::span<double> x) cons
     const double* lo = decision_.lower.data();
     const double* hi = decision_.upper.data();
     const bool reference = convention_ == Convention::reference;
-    if (k_ == 3) {
-        double px = origin_[0], py = origin_[1], pz = origin_[2];
-        for (std::size_t p = 0, i = 0; p < points_; ++p, i += 3) {
-            const double r = g[i], psi = g[i + 1], phi = g[i + 2];
-            // Sines and cosines of one angle side by side, so the compiler makes one sincos
-            // call of each pair (the same values, in about half the time: decoding is a large
-            // part of an SPSO evaluation).
-            const double sin_psi = std::sin(psi), cos_psi = std::cos(psi);
-            const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);
-            const double horizontal = r * cos_psi;
+    // The sines and cosines of a block of points at once, on the machine's vector units (the
+    // same bits on every machine, vector_math.hpp); then the chain is walked point by point.
+    constexpr std::size_t block = 16;
+    std::array<double, 2 * block> angles, sines, cosines;
+    double px = origin_[0], py = origin_[1], pz = k_ == 3 ? origin_[2] : 0.0;
+    for (std::size_t first = 0; first < points_; first += block) {
+        const std::size_t count = std::min(block, points_ - first);
+        const std::size_t per_point = k_ - 1;  // the angles of a point follow its radius
+        for (std::size_t p = 0; p < count; ++p)
+            for (std::size_t a = 0; a < per_point; ++a)
+                angles[p * per_point + a] = g[(first + p) * k_ + 1 + a];
+        const std::size_t n = count * per_point;
+        vector_math::sincos(std::span(angles.data(), n), std::span(sines.data(), n),
+                            std::span(cosines.data(), n));
+        for (std::size_t p = 0; p < count; ++p) {
+            const std::size_t i = (first + p) * k_;
+            const std::size_t azimuth = p * per_point + per_point - 1;
+            const double sin_phi = sines[azimuth], cos_phi = cosines[azimuth];
             const double along_x = reference ? sin_phi : cos_phi;
             const double along_y = reference ? cos_phi : sin_phi;
-            px = std::clamp(px + horizontal * along_x, lo[i], hi[i]);
-            py = std::clamp(py + horizontal * along_y, lo[i + 1], hi[i + 1]);
-            pz = std::clamp(pz + r * sin_psi, lo[i + 2], hi[i + 2]);
-            x[i] = px;
-            x[i + 1] = py;
-            x[i + 2] = pz;
-        }
-    } else {
-        double px = origin_[0], py = origin_[1];
-        for (std::size_t p = 0, i = 0; p < points_; ++p, i += 2) {
-            const double r = g[i], phi = g[i + 1];
-            const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);
-            const double along_x = reference ? sin_phi : cos_phi;
-            const double along_y = reference ? cos_phi : sin_phi;
-            px = std::clamp(px + r * along_x, lo[i], hi[i]);
-            py = std::clamp(py + r * along_y, lo[i + 1], hi[i + 1]);
-            x[i] = px;
-            x[i + 1] = py;
+            if (k_ == 3) {
+                const double r = g[i];
+                const double sin_psi = sines[p * per_point], cos_psi = cosines[p * per_point];
+                const double horizontal = r * cos_psi;
+                px = std::clamp(px + horizontal * along_x, lo[i], hi[i]);
+                py = std::clamp(py + horizontal * along_y, lo[i + 1], hi[i + 1]);
+                pz = std::clamp(pz + r * sin_psi, lo[i + 2], hi[i + 2]);
+                x[i] = px;
+                x[i + 1] = py;
+                x[i + 2] = pz;
+            } else {
+                const double r = g[i];
+                px = std::clamp(px + r * along_x, lo[i], hi[i]);
+                py = std::clamp(py + r * along_y, lo[i + 1], hi[i + 1]);
+                x[i] = px;
+                x[i + 1] = py;
+            }
         }
     }
 }

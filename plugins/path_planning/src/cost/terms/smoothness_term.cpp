@@ -1,3 +1,4 @@
+#include "starling/core/vector_math.hpp"
 #include "starling/path_planning/cost/angles.hpp"
 #include "starling/path_planning/cost/paper_terms.hpp"
 
@@ -14,29 +15,47 @@ SmoothnessTerm::SmoothnessTerm(const PathModel& model)
 TermValue SmoothnessTerm::evaluate(const PathGeometry& path, bool, double&) const {
     const std::size_t points = path.points();
     const std::size_t segments = path.segments();
+    if (points < 3) return {0.0, 0.0};
+    if (rise_.size() < segments) {
+        for (auto* v : {&rise_, &climb_, &cross_, &dot_, &turn_})
+            v->resize(segments);
+        turn_vertex_.resize(segments);
+    }
     auto nonzero = [&](std::size_t s) { return path.dx[s] != 0.0 || path.dy[s] != 0.0; };
-    double cost = 0.0;
+
+    // The angles first, each kind as one batch on the vector units (vector_math.hpp): the climb
+    // angle of every segment (each serves the vertices at its two ends), and the heading change
+    // at every vertex that has a segment with a horizontal extent on both sides (a vertical
+    // segment keeps the heading it had).
+    for (std::size_t s = 0; s < segments; ++s)
+        rise_[s] = path.z[s + 1] - path.z[s];
+    vector_math::atan2(std::span(rise_.data(), segments), path.horizontal,
+                       std::span(climb_.data(), segments));
+    std::size_t turns = 0;
     int before = -1;  // the last segment with a horizontal extent, up to the current vertex
-    // Each segment's climb angle serves the two vertices at its ends: computed once, carried
-    // from one vertex to the next (the same call on the same numbers, so the same bits).
-    double climb2 = points > 2 ? atan2d(path.z[1] - path.z[0], path.horizontal[0]) : 0.0;
     for (std::size_t v = 1; v + 1 < points; ++v) {
         if (nonzero(v - 1)) before = int(v - 1);
         std::size_t after = v;
         while (after < segments && !nonzero(after))
             ++after;
-        // Heading change across the vertex; a vertical segment keeps the heading it had.
-        if (before >= 0 && after < segments) {
-            const auto s1 = std::size_t(before);
-            const double cross =
-                std::abs(path.dx[s1] * path.dy[after] - path.dy[s1] * path.dx[after]);
-            const double dot = path.dx[s1] * path.dx[after] + path.dy[s1] * path.dy[after];
-            const double turn = atan2d(cross, dot);
+        if (before < 0 || after == segments) continue;
+        const auto s1 = std::size_t(before);
+        cross_[turns] = std::abs(path.dx[s1] * path.dy[after] - path.dy[s1] * path.dx[after]);
+        dot_[turns] = path.dx[s1] * path.dx[after] + path.dy[s1] * path.dy[after];
+        turn_vertex_[turns++] = v;
+    }
+    vector_math::atan2(std::span(cross_.data(), turns), std::span(dot_.data(), turns),
+                       std::span(turn_.data(), turns));
+
+    // Then the sum, vertex by vertex: the turn, then the change of climb.
+    double cost = 0.0;
+    for (std::size_t v = 1, t = 0; v + 1 < points; ++v) {
+        if (t < turns && turn_vertex_[t] == v) {
+            const double turn = degrees_per_radian * turn_[t++];
             if (turn > turn_threshold_) cost += turn_weight_ * turn;
         }
-        const double climb1 = climb2;
-        climb2 = atan2d(path.z[v + 1] - path.z[v], path.horizontal[v]);
-        const double change = std::abs(climb2 - climb1);
+        const double change =
+            std::abs(degrees_per_radian * climb_[v] - degrees_per_radian * climb_[v - 1]);
         if (change > climb_threshold_) cost += climb_weight_ * change;
     }
     return {cost, cost};

@@ -78,6 +78,10 @@ class SmoothnessTerm final : public CopyablePathCostTerm<SmoothnessTerm> {
 
   private:
     double turn_weight_, climb_weight_, turn_threshold_, climb_threshold_;
+    // Scratch of one cost object (terms are cloned per thread): the arguments and results of
+    // the two batches of arc tangents, sized at the first evaluation.
+    mutable std::vector<double> rise_, climb_, cross_, dot_, turn_;
+    mutable std::vector<std::size_t> turn_vertex_;
 };
 
 }  // namespace starling::path_planning

@@ -1,0 +1,182 @@
+// The vector sines, cosines and arc tangents: every vector width this processor runs gives the same bits as
+// the scalar function (so a run's numbers do not depend on the machine's vector units), close to
+// glibc's, for every count (the padded tails) and for the special values.
+#include "starling/core/error.hpp"
+#include "starling/core/random.hpp"
+#include "starling/core/vector_math.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdlib>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+using namespace starling;
+namespace vm = starling::vector_math;
+
+namespace {
+
+std::vector<double> test_angles() {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> angles = {0.0,
+                                  -0.0,
+                                  std::numbers::pi / 2,
+                                  -std::numbers::pi,
+                                  std::numbers::pi / 4,
+                                  1e-300,
+                                  std::numeric_limits<double>::denorm_min(),
+                                  1e6,
+                                  -3.5e15,
+                                  1e300,
+                                  inf,
+                                  -inf,
+                                  std::numeric_limits<double>::quiet_NaN()};
+    Random random(2026);
+    for (int i = 0; i < 20000; ++i)
+        angles.push_back(random.uniform(-10.0, 10.0));
+    for (int i = 0; i < 2000; ++i)
+        angles.push_back(random.uniform(-1e5, 1e5));
+    return angles;
+}
+
+// Distance in units in the last place between two finite doubles of the same sign region.
+std::int64_t ulps(double a, double b) {
+    auto key = [](double v) {
+        const auto bits = std::bit_cast<std::int64_t>(v);
+        return bits < 0 ? std::numeric_limits<std::int64_t>::min() - bits : bits;
+    };
+    const std::int64_t d = key(a) - key(b);
+    return d < 0 ? -d : d;
+}
+
+bool same_bits(double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) ||
+           (std::isnan(a) && std::isnan(b));
+}
+
+}  // namespace
+
+TEST_CASE("vector sincos: every width gives the scalar function's bits", "[vector_math]") {
+    const std::vector<double> angles = test_angles();
+    const std::size_t n = angles.size();
+    std::vector<double> s1(n), c1(n);
+    vm::sincos(vm::Width::scalar, angles, s1, c1);
+    const auto widths = vm::available_widths();
+    REQUIRE(widths.front() == vm::Width::scalar);
+    for (vm::Width w : widths) {
+        INFO("width " << vm::name(w));
+        std::vector<double> s(n), c(n);
+        vm::sincos(w, angles, s, c);
+        std::size_t differing = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (!same_bits(s[i], s1[i]) || !same_bits(c[i], c1[i])) ++differing;
+        CHECK(differing == 0);
+    }
+    // The default entry point uses the widest of them (unless the environment names another).
+    if (std::getenv("STARLING_VECTOR_WIDTH") == nullptr)
+        CHECK(vm::selected_width() == widths.back());
+    std::vector<double> s(n), c(n);
+    vm::sincos(angles, s, c);
+    for (std::size_t i = 0; i < n; ++i)
+        REQUIRE((same_bits(s[i], s1[i]) && same_bits(c[i], c1[i])));
+}
+
+TEST_CASE("vector sincos: every count, tails included, leaves the rest untouched",
+          "[vector_math]") {
+    const std::vector<double> all = test_angles();
+    for (vm::Width w : vm::available_widths()) {
+        for (std::size_t count = 0; count <= 37; ++count) {
+            INFO("width " << vm::name(w) << ", count " << count);
+            const std::span<const double> angles(all.data() + 13, count);
+            std::vector<double> s(count + 1, -7.0), c(count + 1, -7.0);
+            vm::sincos(w, angles, std::span(s.data(), count), std::span(c.data(), count));
+            for (std::size_t i = 0; i < count; ++i) {
+                REQUIRE(ulps(s[i], std::sin(angles[i])) <= 2);
+                REQUIRE(ulps(c[i], std::cos(angles[i])) <= 2);
+            }
+            CHECK(s[count] == -7.0);  // one past the end is not written
+            CHECK(c[count] == -7.0);
+        }
+    }
+}
+
+TEST_CASE("vector sincos: accuracy and special values", "[vector_math]") {
+    const std::vector<double> angles = test_angles();
+    const std::size_t n = angles.size();
+    std::vector<double> s(n), c(n);
+    vm::sincos(angles, s, c);
+    std::int64_t worst = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(angles[i])) {
+            CHECK(std::isnan(s[i]));
+            CHECK(std::isnan(c[i]));
+            continue;
+        }
+        worst = std::max({worst, ulps(s[i], std::sin(angles[i])), ulps(c[i], std::cos(angles[i]))});
+    }
+    // SLEEF's u10 functions are within 1 ulp of the exact value, glibc's within 1 too.
+    CHECK(worst <= 2);
+    CHECK(std::bit_cast<std::uint64_t>(s[1]) == std::bit_cast<std::uint64_t>(-0.0));  // sin(-0)
+    CHECK(c[0] == 1.0);
+    CHECK(s[5] == 1e-300);
+}
+
+TEST_CASE("vector sincos: mismatched sizes and missing units are refused", "[vector_math]") {
+    std::vector<double> angles(5, 0.5), s(5), c(4);
+    CHECK_THROWS_AS(vm::sincos(angles, s, c), Error);
+    CHECK_THROWS_WITH(vm::sincos(vm::Width::scalar, angles, s, c),
+                      Catch::Contains("sincos: arrays of different sizes (5, 5, 5, 4)"));
+    c.resize(5);
+    const auto widths = vm::available_widths();
+    for (vm::Width w : {vm::Width::sse2, vm::Width::avx, vm::Width::avx512})
+        if (std::find(widths.begin(), widths.end(), w) == widths.end())
+            CHECK_THROWS_WITH(vm::sincos(w, angles, s, c), Catch::Contains("no " +
+                                                                           std::string(vm::name(w))));
+}
+
+TEST_CASE("vector atan2: every width gives the scalar function's bits, close to glibc's",
+          "[vector_math]") {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> y = {0.0, -0.0, 0.0, -0.0, 1.0, -1.0, inf, -inf, inf, 1e-300, 3.0, 0.0};
+    std::vector<double> x = {0.0, 0.0, -0.0, -0.0, 0.0, 0.0, 1.0, inf, -inf, 1e300, -1e-310, 5.0};
+    const std::size_t specials = y.size();
+    Random random(17);
+    for (int i = 0; i < 20000; ++i) {
+        // Mostly the cost model's use, a rise over a horizontal length, of every sign and scale.
+        y.push_back(random.uniform(-1.0, 1.0) * std::pow(10.0, random.uniform(-8.0, 8.0)));
+        x.push_back(random.uniform(-1.0, 1.0) * std::pow(10.0, random.uniform(-8.0, 8.0)));
+    }
+    const std::size_t n = y.size();
+    std::vector<double> reference(n);
+    vm::atan2(vm::Width::scalar, y, x, reference);
+    for (vm::Width w : vm::available_widths()) {
+        for (std::size_t count : {n, std::size_t(0), std::size_t(1), std::size_t(3),
+                                  std::size_t(7), std::size_t(9)}) {
+            INFO("width " << vm::name(w) << ", count " << count);
+            std::vector<double> out(count + 1, -7.0);
+            vm::atan2(w, std::span(y.data(), count), std::span(x.data(), count),
+                      std::span(out.data(), count));
+            for (std::size_t i = 0; i < count; ++i)
+                REQUIRE(same_bits(out[i], reference[i]));
+            CHECK(out[count] == -7.0);
+        }
+    }
+    std::vector<double> out(n);
+    vm::atan2(y, x, out);
+    std::int64_t worst = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        INFO("atan2(" << y[i] << ", " << x[i] << ")");
+        REQUIRE(same_bits(out[i], reference[i]));
+        if (i < specials) REQUIRE(same_bits(out[i], std::atan2(y[i], x[i])));  // signs, infinities
+        else worst = std::max(worst, ulps(out[i], std::atan2(y[i], x[i])));
+    }
+    CHECK(worst <= 2);
+    std::vector<double> shorter(3);
+    CHECK_THROWS_WITH(vm::atan2(y, x, shorter), Catch::Contains("atan2: arrays of different sizes"));
+}
