@@ -1,4 +1,5 @@
 #include "starling/algorithms/cmaes.hpp"
+#include "starling/core/vector_math.hpp"
 
 #include "detail/population.hpp"
 
@@ -55,7 +56,8 @@ Strategy strategy_for(Eigen::Index n, Eigen::Index lambda) {
     const double dn = double(n);
     Vector weights(mu);
     for (Eigen::Index i = 0; i < mu; ++i)
-        weights[i] = std::log((double(lambda) + 1.0) / 2.0) - std::log(double(i + 1));
+        weights[i] =
+            vector_math::log((double(lambda) + 1.0) / 2.0) - vector_math::log(double(i + 1));
     weights /= weights.sum();
     const double mueff = 1.0 / weights.squaredNorm();
     const double cs = (mueff + 2.0) / (dn + mueff + 5.0);
@@ -212,7 +214,7 @@ void Distribution::adapt_step_without_ranking() {
     // paths and C stay as they are. Before this distribution has seen a finite value the step
     // grows (flat-fitness rule) until the folded samples cover the box; after, the samples
     // overshot the feasible region and the step shrinks.
-    const double factor = std::exp(0.2 + s_.cs / s_.ds);
+    const double factor = vector_math::exp(0.2 + s_.cs / s_.ds);
     sigma_ = seen_finite_ ? sigma_ / factor : std::min(sigma_ * factor, max_sigma);
 }
 
@@ -247,7 +249,7 @@ bool Distribution::update_paths(std::uint64_t generation) {
     ps_ = (1.0 - cs) * ps_ + std::sqrt(cs * (2.0 - cs) * step_mueff_) * (inv_sqrt_C_ * y_w_);
     ps_norm_ = ps_.norm();
     const bool h_sigma =
-        ps_norm_ / std::sqrt(1.0 - std::pow(1.0 - cs, 2.0 * double(generation + 1))) <
+        ps_norm_ / std::sqrt(1.0 - vector_math::pow(1.0 - cs, 2.0 * double(generation + 1))) <
         (1.4 + 2.0 / (double(s_.n) + 1.0)) * s_.chi_n;
     pc_ = (1.0 - cc) * pc_;
     if (h_sigma) pc_ += std::sqrt(cc * (2.0 - cc) * step_mueff_) * y_w_;
@@ -265,9 +267,10 @@ void Distribution::update_covariance(Eigen::Index selected, bool h_sigma) {
 }
 
 void Distribution::adapt_step_size() {
-    sigma_ *= std::exp(std::min(1.0, (s_.cs / s_.ds) * (ps_norm_ / s_.chi_n - 1.0)));
+    sigma_ *= vector_math::exp(std::min(1.0, (s_.cs / s_.ds) * (ps_norm_ / s_.chi_n - 1.0)));
     const Fitness& best = f_[order_[0]];
-    if (best == f_[order_[std::size_t(s_.flat_rank)]]) sigma_ *= std::exp(0.2 + s_.cs / s_.ds);
+    if (best == f_[order_[std::size_t(s_.flat_rank)]])
+        sigma_ *= vector_math::exp(0.2 + s_.cs / s_.ds);
     sigma_ = std::min(sigma_, max_sigma);
 }
 
@@ -375,7 +378,7 @@ Cmaes::Settings::Settings(const ParameterSet& p)
 void Cmaes::optimize(Run& run) const {
     detail::require_coordinates(run, "cmaes");
     const double n = double(run.dimension());
-    const std::size_t default_lambda = 4 + std::size_t(std::floor(3.0 * std::log(n)));
+    const std::size_t default_lambda = 4 + std::size_t(std::floor(3.0 * vector_math::log(n)));
     double lambda = double(settings_.population ? settings_.population : default_lambda);
     // The first generation is the run's initial population (iteration 0); restarts go on
     // counting iterations.

@@ -1,4 +1,5 @@
 #include "starling/algorithms/ga.hpp"
+#include "starling/core/vector_math.hpp"
 
 #include "detail/population.hpp"
 
@@ -25,9 +26,9 @@ void sbx(double& y1, double& y2, double lo, double hi, double eta, Random& rng) 
     if (gap <= 1e-14 * std::max(1.0, hi - lo)) return;
     const double exponent = 1.0 / (eta + 1.0);
     auto spread = [&](double beta) {
-        const double alpha = 2.0 - std::pow(beta, -(eta + 1.0));
-        return u <= 1.0 / alpha ? std::pow(u * alpha, exponent)
-                                : std::pow(1.0 / (2.0 - u * alpha), exponent);
+        const double alpha = 2.0 - vector_math::pow(beta, -(eta + 1.0));
+        return u <= 1.0 / alpha ? vector_math::pow(u * alpha, exponent)
+                                : vector_math::pow(1.0 / (2.0 - u * alpha), exponent);
     };
     double c1 = 0.5 * ((a + b) - spread(1.0 + 2.0 * (a - lo) / gap) * gap);
     double c2 = 0.5 * ((a + b) + spread(1.0 + 2.0 * (hi - b) / gap) * gap);
@@ -56,12 +57,12 @@ double polynomial_mutation(double y, double lo, double hi, double eta, Random& r
     double delta;
     if (u < 0.5) {
         const double room = 1.0 - (y - lo) / width;
-        const double value = 2.0 * u + (1.0 - 2.0 * u) * std::pow(room, eta + 1.0);
-        delta = std::pow(value, exponent) - 1.0;
+        const double value = 2.0 * u + (1.0 - 2.0 * u) * vector_math::pow(room, eta + 1.0);
+        delta = vector_math::pow(value, exponent) - 1.0;
     } else {
         const double room = 1.0 - (hi - y) / width;
-        const double value = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * std::pow(room, eta + 1.0);
-        delta = 1.0 - std::pow(value, exponent);
+        const double value = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * vector_math::pow(room, eta + 1.0);
+        delta = 1.0 - vector_math::pow(value, exponent);
     }
     return std::clamp(y + delta * width, lo, hi);
 }

@@ -1,4 +1,5 @@
 #include "starling/algorithms/qpso.hpp"
+#include "starling/core/vector_math.hpp"
 
 #include "detail/population.hpp"
 #include "detail/run_length.hpp"
@@ -57,8 +58,8 @@ void Qpso::optimize(Run& run) const {
             for (Eigen::Index d = 0; d < D; ++d) {
                 const double a = rng.uniform();
                 const double attractor = a * P(d, i) + (1.0 - a) * global[d];
-                const double spread =
-                    beta * std::abs(mbest[d] - X(d, i)) * -std::log(rng.uniform_open_zero());
+                const double spread = beta * std::abs(mbest[d] - X(d, i)) *
+                                      -vector_math::log(rng.uniform_open_zero());
                 const double x = rng.uniform() < 0.5 ? attractor + spread : attractor - spread;
                 X(d, i) = std::clamp(x, box.lower[d], box.upper[d]);
             }

@@ -1,4 +1,5 @@
 #include "starling/problems/functions.hpp"
+#include "starling/core/vector_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,7 @@ Ellipsoid::Ellipsoid(std::size_t dimension)
     : UniformOptimum(dimension, 0.0, 0.0), weights_(dimension) {
     const double last = double(dimension - 1);  // dimension >= 2 (checked by Benchmark)
     for (std::size_t i = 0; i < dimension; ++i)
-        weights_[i] = std::pow(10.0, 6.0 * double(i) / (last > 0 ? last : 1.0));
+        weights_[i] = vector_math::pow(10.0, 6.0 * double(i) / (last > 0 ? last : 1.0));
 }
 
 double Ellipsoid::operator()(std::span<const double> z) const {
@@ -45,7 +46,7 @@ double Rosenbrock::operator()(std::span<const double> z) const {
 double Rastrigin::operator()(std::span<const double> z) const {
     double sum = 10.0 * double(z.size());
     for (double v : z)
-        sum += v * v - 10.0 * std::cos(2.0 * pi * v);
+        sum += v * v - 10.0 * vector_math::cos(2.0 * pi * v);
     return sum;
 }
 
@@ -54,11 +55,11 @@ double Ackley::operator()(std::span<const double> z) const {
     double cosines = 0.0;
     for (double v : z) {
         squares += v * v;
-        cosines += std::cos(2.0 * pi * v);
+        cosines += vector_math::cos(2.0 * pi * v);
     }
     const double n = double(z.size());
-    return -20.0 * std::exp(-0.2 * std::sqrt(squares / n)) - std::exp(cosines / n) + 20.0 +
-           std::numbers::e;
+    return -20.0 * vector_math::exp(-0.2 * std::sqrt(squares / n)) - vector_math::exp(cosines / n) +
+           20.0 + std::numbers::e;
 }
 
 Griewank::Griewank(std::size_t dimension)
@@ -72,7 +73,7 @@ double Griewank::operator()(std::span<const double> z) const {
     double product = 1.0;
     for (std::size_t i = 0; i < z.size(); ++i) {
         squares += z[i] * z[i];
-        product *= std::cos(z[i] * inverse_sqrt_index_[i]);
+        product *= vector_math::cos(z[i] * inverse_sqrt_index_[i]);
     }
     return 1.0 + squares / 4000.0 - product;
 }
@@ -82,7 +83,7 @@ double Schwefel::operator()(std::span<const double> z) const {
     double penalty = 0.0;
     for (double v : z) {
         const double inside = std::clamp(v, -half_width, half_width);
-        sum += inside * std::sin(std::sqrt(std::abs(inside)));
+        sum += inside * vector_math::sin(std::sqrt(std::abs(inside)));
         penalty += square(v - inside);
     }
     return constant * double(z.size()) - sum + penalty;
@@ -91,11 +92,11 @@ double Schwefel::operator()(std::span<const double> z) const {
 double Levy::operator()(std::span<const double> z) const {
     const std::size_t n = z.size();
     auto w = [&](std::size_t i) { return 1.0 + (z[i] - 1.0) / 4.0; };
-    double sum = square(std::sin(pi * w(0)));
+    double sum = square(vector_math::sin(pi * w(0)));
     for (std::size_t i = 0; i + 1 < n; ++i)
-        sum += square(w(i) - 1.0) * (1.0 + 10.0 * square(std::sin(pi * w(i) + 1.0)));
+        sum += square(w(i) - 1.0) * (1.0 + 10.0 * square(vector_math::sin(pi * w(i) + 1.0)));
     const double last = w(n - 1);
-    return sum + square(last - 1.0) * (1.0 + square(std::sin(2.0 * pi * last)));
+    return sum + square(last - 1.0) * (1.0 + square(vector_math::sin(2.0 * pi * last)));
 }
 
 double Zakharov::operator()(std::span<const double> z) const {

@@ -1,17 +1,17 @@
-// The vector sines, cosines and arc tangents: every vector width this processor runs gives the same bits as
-// the scalar function (so a run's numbers do not depend on the machine's vector units), close to
-// glibc's, for every count (the padded tails) and for the special values.
+// The vector sines, cosines and arc tangents: every vector width this processor runs gives the same
+// bits as the scalar function (so a run's numbers do not depend on the machine's vector units),
+// close to glibc's, for every count (the padded tails) and for the special values.
+#include "starling/core/vector_math.hpp"
 #include "starling/core/error.hpp"
 #include "starling/core/random.hpp"
-#include "starling/core/vector_math.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -136,8 +136,8 @@ TEST_CASE("vector sincos: mismatched sizes and missing units are refused", "[vec
     const auto widths = vm::available_widths();
     for (vm::Width w : {vm::Width::sse2, vm::Width::avx, vm::Width::avx512})
         if (std::find(widths.begin(), widths.end(), w) == widths.end())
-            CHECK_THROWS_WITH(vm::sincos(w, angles, s, c), Catch::Contains("no " +
-                                                                           std::string(vm::name(w))));
+            CHECK_THROWS_WITH(vm::sincos(w, angles, s, c),
+                              Catch::Contains("no " + std::string(vm::name(w))));
 }
 
 TEST_CASE("vector atan2: every width gives the scalar function's bits, close to glibc's",
@@ -156,8 +156,8 @@ TEST_CASE("vector atan2: every width gives the scalar function's bits, close to 
     std::vector<double> reference(n);
     vm::atan2(vm::Width::scalar, y, x, reference);
     for (vm::Width w : vm::available_widths()) {
-        for (std::size_t count : {n, std::size_t(0), std::size_t(1), std::size_t(3),
-                                  std::size_t(7), std::size_t(9)}) {
+        for (std::size_t count :
+             {n, std::size_t(0), std::size_t(1), std::size_t(3), std::size_t(7), std::size_t(9)}) {
             INFO("width " << vm::name(w) << ", count " << count);
             std::vector<double> out(count + 1, -7.0);
             vm::atan2(w, std::span(y.data(), count), std::span(x.data(), count),
@@ -173,10 +173,13 @@ TEST_CASE("vector atan2: every width gives the scalar function's bits, close to 
     for (std::size_t i = 0; i < n; ++i) {
         INFO("atan2(" << y[i] << ", " << x[i] << ")");
         REQUIRE(same_bits(out[i], reference[i]));
-        if (i < specials) REQUIRE(same_bits(out[i], std::atan2(y[i], x[i])));  // signs, infinities
-        else worst = std::max(worst, ulps(out[i], std::atan2(y[i], x[i])));
+        if (i < specials)
+            REQUIRE(same_bits(out[i], std::atan2(y[i], x[i])));  // signs, infinities
+        else
+            worst = std::max(worst, ulps(out[i], std::atan2(y[i], x[i])));
     }
     CHECK(worst <= 2);
     std::vector<double> shorter(3);
-    CHECK_THROWS_WITH(vm::atan2(y, x, shorter), Catch::Contains("atan2: arrays of different sizes"));
+    CHECK_THROWS_WITH(vm::atan2(y, x, shorter),
+                      Catch::Contains("atan2: arrays of different sizes"));
 }

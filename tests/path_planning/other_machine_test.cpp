@@ -1,5 +1,5 @@
-// Results on a machine with narrower vector units: the same bits (docs/performance.md, "The same
-// numbers on other machines").
+// Results on a machine with narrower vector units and without FMA: the same bits
+// (docs/performance.md, "The same numbers on other machines").
 //
 // Two things choose code by processor: starling's sines, cosines and arc tangents
 // (vector_math.hpp, STARLING_VECTOR_WIDTH picks the width) and glibc's libm, which picks variants
@@ -47,23 +47,26 @@ TEST_CASE("an experiment gives the same bits with the narrowest vector units and
     const bool have_dem = !testing::require_shared_file("data/ChrismasTerrain.tif").empty();
     testing::TemporaryFolder folder;
     const auto config = folder.path() / "machines.yaml";
-    std::ofstream(config) << "name: machines\nseed: 5\nruns: 2\n"
-                             "termination: {evaluations: 4000}\nproblems:\n"
-                             "  - {name: uav-path, scenario: "
-                          << testing::source_path("configs/scenarios/synthetic-1.yaml").string()
-                          << "}\n"
-                          << (have_dem ? "  - {name: uav-path, scenario: " +
-                                             testing::source_path(
-                                                 "configs/scenarios/christmas-ref.yaml")
-                                                 .string() +
-                                             "}\n"
-                                       : "")
-                          << "algorithms:\n"
-                             "  - {name: spso, population: 40}\n"
-                             "  - {name: pso, population: 40}\n"
-                             "  - {name: theta-pso, population: 40}\n"
-                             "  - {name: qpso, population: 40}\n"
-                             "  - {name: ga, population: 40}\n";
+    std::ofstream(config)
+        << "name: machines\nseed: 5\nruns: 2\n"
+           "termination: {evaluations: 4000}\nproblems:\n"
+           "  - {name: uav-path, scenario: "
+        << testing::source_path("configs/scenarios/synthetic-1.yaml").string() << "}\n"
+        << (have_dem
+                ? "  - {name: uav-path, scenario: " +
+                      testing::source_path("configs/scenarios/christmas-ref.yaml").string() + "}\n"
+                : "")
+        << "  - {name: rastrigin, dimension: 10, shift: random}\n"
+           "  - {name: ackley, dimension: 10, shift: random}\n"
+           "algorithms:\n"
+           "  - {name: spso, population: 40}\n"
+           "  - {name: pso, population: 40}\n"
+           "  - {name: theta-pso, population: 40}\n"
+           "  - {name: qpso, population: 40}\n"
+           "  - {name: ga, population: 40}\n"
+           "  - {name: de, population: 40}\n"
+           "  - {name: abc, population: 20}\n"
+           "  - {name: cmaes}\n";
     const std::string run = "run '" + config.string() + "' -q --threads 1 --out '";
     const Outcome here = run_starling(run + (folder.path() / "here").string() + "'", folder);
     INFO(here.err);
@@ -75,7 +78,7 @@ TEST_CASE("an experiment gives the same bits with the narrowest vector units and
 
     const auto a = runs_of(folder.path() / "here");
     const auto b = runs_of(folder.path() / "narrow");
-    REQUIRE(a.size() == (have_dem ? 20u : 10u));
+    REQUIRE(a.size() == (have_dem ? 64u : 48u));  // 3 or 4 problems x 8 algorithms x 2 runs
     REQUIRE(b.size() == a.size());
     for (const auto& [key, record] : a) {
         INFO(std::get<0>(key) << " / " << std::get<1>(key) << " run " << std::get<2>(key));

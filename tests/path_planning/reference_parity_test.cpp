@@ -49,7 +49,10 @@ TEST_CASE("reference mode reproduces the public code on all 300 reference paths"
     REQUIRE(box.size() == 3 * waypoints);
     CHECK(agrees(box.upper[0], 184.39088914585773, 1e-15));
     CHECK(box.lower[0] == 0.0);
-    CHECK(agrees(box.lower[2], 0.076771891269778125, 1e-15));
+    // phi0 - pi/4, phi0 = atan2(goal - start) = 0.862...: starling's arc tangent (SLEEF's, the
+    // same on every machine) is within 1 ulp of MATLAB's, 1.1e-16, which is 1.4e-15 of this
+    // small difference; so the bound is checked to two ulps of phi0.
+    CHECK(std::abs(box.lower[2] - 0.076771891269778125) <= 2.3e-16);
     CHECK(agrees(box.upper[2], 1.6475682180646747, 1e-15));
     CHECK(agrees(box.upper[1], 0.78539816339744828, 1e-15));
 

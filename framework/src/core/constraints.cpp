@@ -1,4 +1,5 @@
 #include "starling/core/constraints.hpp"
+#include "starling/core/vector_math.hpp"
 
 #include "starling/core/error.hpp"
 
@@ -42,7 +43,7 @@ Fitness judge(ConstrainedCost evaluated, const ConstraintHandling& handling) {
 double scalar_fitness(const Fitness& fitness, const ConstraintHandling& handling) {
     if (handling.rule != ConstraintRule::deb || fitness.tier == 0) return fitness.value;
     // log1p keeps the violation's full relative precision at this magnitude.
-    return deb_infeasible_floor * (1.0 + std::log1p(fitness.violation));
+    return deb_infeasible_floor * (1.0 + vector_math::log1p(fitness.violation));
 }
 
 std::string_view to_string(ConstraintRule rule) {

@@ -1,4 +1,5 @@
 #include "starling/core/random.hpp"
+#include "starling/core/vector_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -100,11 +101,11 @@ std::uint64_t Random::below(std::uint64_t n) {
 double Random::normal() {
     const double u1 = uniform_open_zero();
     const double u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    return std::sqrt(-2.0 * vector_math::log(u1)) * vector_math::cos(2.0 * std::numbers::pi * u2);
 }
 
 double Random::cauchy(double location, double scale) {
-    return location + scale * std::tan(std::numbers::pi * (uniform() - 0.5));
+    return location + scale * vector_math::tan(std::numbers::pi * (uniform() - 0.5));
 }
 
 std::uint64_t fnv1a64(std::string_view text) {

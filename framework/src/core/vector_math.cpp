@@ -64,10 +64,13 @@ bool runs(Width width) {
     __builtin_cpu_init();
     switch (width) {
         case Width::scalar:
-        case Width::sse2: return true;
+        case Width::sse2:
+            return true;
         // GCC's checks include the operating system's support for the wider registers.
-        case Width::avx: return __builtin_cpu_supports("avx");
-        case Width::avx512: return __builtin_cpu_supports("avx512f");
+        case Width::avx:
+            return __builtin_cpu_supports("avx");
+        case Width::avx512:
+            return __builtin_cpu_supports("avx512f");
     }
     return false;
 #else
@@ -78,15 +81,20 @@ bool runs(Width width) {
 Kernels kernels(Width width) {
     switch (width) {
 #if STARLING_X86_VECTOR_MATH
-        case Width::sse2: return {sincos_sse2, atan2_sse2};
-        case Width::avx: return {detail::sincos_avx, detail::atan2_avx};
-        case Width::avx512: return {detail::sincos_avx512, detail::atan2_avx512};
+        case Width::sse2:
+            return {sincos_sse2, atan2_sse2};
+        case Width::avx:
+            return {detail::sincos_avx, detail::atan2_avx};
+        case Width::avx512:
+            return {detail::sincos_avx512, detail::atan2_avx512};
 #else
         case Width::sse2:
         case Width::avx:
-        case Width::avx512: break;
+        case Width::avx512:
+            break;
 #endif
-        case Width::scalar: break;
+        case Width::scalar:
+            break;
     }
     return {sincos_scalar, atan2_scalar};
 }
@@ -106,13 +114,16 @@ Width chosen_width() {
     for (Width w : {Width::scalar, Width::sse2, Width::avx, Width::avx512})
         if (name(w) == wanted) {
             if (runs(w)) return w;
-            std::fprintf(stderr, "starling: STARLING_VECTOR_WIDTH=%s: this processor has no such "
-                                 "unit; using %s\n", wanted, std::string(name(widest())).c_str());
+            std::fprintf(stderr,
+                         "starling: STARLING_VECTOR_WIDTH=%s: this processor has no such "
+                         "unit; using %s\n",
+                         wanted, std::string(name(widest())).c_str());
             return widest();
         }
     std::fprintf(stderr,
                  "starling: STARLING_VECTOR_WIDTH=%s is none of scalar, sse2, avx, avx512; "
-                 "using %s\n", wanted, std::string(name(widest())).c_str());
+                 "using %s\n",
+                 wanted, std::string(name(widest())).c_str());
     return widest();
 }
 
@@ -124,16 +135,16 @@ const Kernels& selected_kernels() {
 
 Kernels checked_kernels(Width width) {
     if (!runs(width))
-        throw Error(fmt::format("vector_math: this processor or build has no {} unit",
-                                name(width)));
+        throw Error(
+            fmt::format("vector_math: this processor or build has no {} unit", name(width)));
     return kernels(width);
 }
 
 void check_sizes(std::string_view what, std::size_t in, std::size_t in2, std::size_t out,
                  std::size_t out2) {
     if (in2 != in || out != in || out2 != in)
-        throw Error(fmt::format("vector_math::{}: arrays of different sizes ({}, {}, {}, {})",
-                                what, in, in2, out, out2));
+        throw Error(fmt::format("vector_math::{}: arrays of different sizes ({}, {}, {}, {})", what,
+                                in, in2, out, out2));
 }
 
 }  // namespace
@@ -160,7 +171,33 @@ void atan2(Width width, std::span<const double> y, std::span<const double> x,
     checked_kernels(width).atan2(y.data(), x.data(), angles.data(), y.size());
 }
 
-double atan2(double y, double x) { return Sleef_cinz_atan2d1_u10purec(y, x); }
+double atan2(double y, double x) {
+    return Sleef_cinz_atan2d1_u10purec(y, x);
+}
+double asin(double x) {
+    return Sleef_cinz_asind1_u10purec(x);
+}
+double sin(double x) {
+    return Sleef_cinz_sind1_u10purec(x);
+}
+double cos(double x) {
+    return Sleef_cinz_cosd1_u10purec(x);
+}
+double tan(double x) {
+    return Sleef_cinz_tand1_u10purec(x);
+}
+double exp(double x) {
+    return Sleef_cinz_expd1_u10purec(x);
+}
+double log(double x) {
+    return Sleef_cinz_logd1_u10purec(x);
+}
+double log1p(double x) {
+    return Sleef_cinz_log1pd1_u10purec(x);
+}
+double pow(double x, double y) {
+    return Sleef_cinz_powd1_u10purec(x, y);
+}
 
 std::vector<Width> available_widths() {
     std::vector<Width> widths;
@@ -176,10 +213,14 @@ Width selected_width() {
 
 std::string_view name(Width width) {
     switch (width) {
-        case Width::scalar: return "scalar";
-        case Width::sse2: return "sse2";
-        case Width::avx: return "avx";
-        case Width::avx512: return "avx512";
+        case Width::scalar:
+            return "scalar";
+        case Width::sse2:
+            return "sse2";
+        case Width::avx:
+            return "avx";
+        case Width::avx512:
+            return "avx512";
     }
     return "unknown";
 }

@@ -26,14 +26,25 @@ namespace starling::vector_math {
 void sincos(std::span<const double> angles, std::span<double> sines, std::span<double> cosines);
 // angles[i] = atan2(y[i], x[i]), in radians. The three spans have the same size.
 void atan2(std::span<const double> y, std::span<const double> x, std::span<double> angles);
-// One arc tangent, the same bits as the arrays' (for code that needs one now and then).
+// One value at a time: SLEEF's portable functions (the arrays' atan2 gives the same bits as this
+// one), within 1 ulp, the same bits on every processor. Everything whose result feeds a run (the
+// random draws, the optimizers' updates, the constraint rules, the encodings) uses these rather
+// than <cmath>'s, whose glibc variants differ between processors with and without FMA.
 double atan2(double y, double x);
+double asin(double x);
+double sin(double x);
+double cos(double x);
+double tan(double x);
+double exp(double x);
+double log(double x);
+double log1p(double x);
+double pow(double x, double y);
 
 // The vector widths this build can use, and the one sincos() uses; for tests and `starling
 // --version`. Every width gives the same bits (tests/framework/vector_math_test.cpp).
 enum class Width { scalar = 1, sse2 = 2, avx = 4, avx512 = 8 };
 std::vector<Width> available_widths();  // the ones this processor runs, narrowest first
-Width selected_width();  // the widest, unless STARLING_VECTOR_WIDTH names another
+Width selected_width();                 // the widest, unless STARLING_VECTOR_WIDTH names another
 std::string_view name(Width width);
 // The same at a given width; throw starling::Error when this processor does not run it.
 void sincos(Width width, std::span<const double> angles, std::span<double> sines,

@@ -80,9 +80,9 @@ void Hyperspherical::encode(std::span<const double> x, std::span<double> g) cons
     // theta_i = atan2(|v_{i+1..D}|, v_i) for i < D-1; the last angle is atan2(v_D, v_{D-1}).
     for (std::size_t i = 0; i + 2 < d; ++i) {
         const double tail = v.tail(Eigen::Index(d - i - 1)).norm();
-        g[i + 1] = std::atan2(tail, v[Eigen::Index(i)]);
+        g[i + 1] = vector_math::atan2(tail, v[Eigen::Index(i)]);
     }
-    g[d - 1] = std::atan2(v[Eigen::Index(d - 1)], v[Eigen::Index(d - 2)]);
+    g[d - 1] = vector_math::atan2(v[Eigen::Index(d - 1)], v[Eigen::Index(d - 2)]);
     genotype_.clamp(g);
 }
 

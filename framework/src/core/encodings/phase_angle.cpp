@@ -41,7 +41,7 @@ void PhaseAngle::encode(std::span<const double> x, std::span<double> g) const {
             continue;
         }
         const double s = std::clamp((2.0 * x[i] - hi - lo) / (hi - lo), -1.0, 1.0);
-        g[i] = std::asin(s);
+        g[i] = vector_math::asin(s);
     }
 }
 

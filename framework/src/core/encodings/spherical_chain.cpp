@@ -44,7 +44,7 @@ SphericalChain::SphericalChain(const EncodingContext& context, const Options& op
         origin_ = a.origin;
         const Vector delta = a.target - a.origin;
         max_step = options.step_factor * delta.norm() / double(points_);
-        phi0_ = std::atan2(delta[1], delta[0]);
+        phi0_ = vector_math::atan2(delta[1], delta[0]);
         elevation_limit = options.elevation_limit.value_or(pi / 4);
         azimuth_limit = options.azimuth_limit.value_or(pi / 4);
     } else {
@@ -132,14 +132,15 @@ void SphericalChain::encode(std::span<const double> x, std::span<double> g) cons
         const Vector step = point - previous;
         const double horizontal = std::hypot(step[0], step[1]);
         const double r = step.norm();
-        double phi = reference ? std::atan2(step[0], step[1]) : std::atan2(step[1], step[0]);
+        double phi =
+            reference ? vector_math::atan2(step[0], step[1]) : vector_math::atan2(step[1], step[0]);
         // Pick the turn of the azimuth nearest the range's centre.
         while (phi - phi0_ > pi)
             phi -= 2 * pi;
         while (phi - phi0_ < -pi)
             phi += 2 * pi;
         g[std::size_t(base)] = r;
-        if (k_ == 3) g[std::size_t(base) + 1] = std::atan2(step[2], horizontal);
+        if (k_ == 3) g[std::size_t(base) + 1] = vector_math::atan2(step[2], horizontal);
         g[std::size_t(base + K - 1)] = phi;
         previous = point;
     }

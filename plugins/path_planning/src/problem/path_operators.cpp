@@ -1,4 +1,5 @@
 #include "starling/path_planning/problem/path_operators.hpp"
+#include "starling/core/vector_math.hpp"
 
 #include "starling/core/error.hpp"
 
@@ -112,8 +113,8 @@ void PathAddNode::apply(std::span<double> genotype, const VariationContext& cont
         side_y = dx / horizontal;
     } else {
         const double angle = random.uniform(0.0, 2.0 * std::numbers::pi);
-        side_x = std::cos(angle);
-        side_y = std::sin(angle);
+        side_x = vector_math::cos(angle);
+        side_y = vector_math::sin(angle);
     }
     const double sideways = random.uniform(-1.0, 1.0) * spread_ * horizontal;
     fresh[0] += sideways * side_x;
