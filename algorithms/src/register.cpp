@@ -43,8 +43,9 @@ void register_components(Registry& registry) {
                    "spherical vector-based PSO: pso with the spherical-chain encoding",
                    "spherical-chain", "Phung & Ha 2021, section 4", public_code_defaults);
     add_plain<SpsoPlus>(registry, "spso-plus",
-                        "SPSO against premature convergence: linear inertia, sub-swarms; "
-                        "restarts, topologies, opposition, local search as switches",
+                        "SPSO against premature convergence: sub-swarms, time-varying inertia "
+                        "and acceleration, a shrinking swarm, a final CMA-ES polish; restarts, "
+                        "topologies, opposition, local search as switches",
                         "spherical-chain", "beyond Phung & Ha 2021: docs/algorithms.md",
                         public_code_defaults);
     add_plain<Pso>(registry, "theta-pso",

@@ -39,20 +39,29 @@ std::vector<ParameterSpec> SpsoPlus::parameters() {
                          "linear from w to w_end over the run (restarted with the swarm)"),
         real_parameter("w_damping", 0.98, 0.0, 1.0,
                        "inertia = damped: inertia is multiplied by this every iteration"),
-        real_parameter("w_end", 0.1, 0.0, 10.0, "inertia = linear: the final inertia"),
-        real_parameter("c1", 1.5, 0.0, 10.0, "cognitive coefficient (pull to the personal best)"),
-        real_parameter("c2", 1.5, 0.0, 10.0,
-                       "social coefficient (pull to the neighbourhood's best)"),
+        real_parameter("w_end", 0.2, 0.0, 10.0, "inertia = linear: the final inertia"),
+        real_parameter("c1", 2.5, 0.0, 10.0,
+                       "cognitive coefficient (pull to the personal best); with acceleration "
+                       "time-varying its value at the start"),
+        real_parameter("c2", 0.5, 0.0, 10.0,
+                       "social coefficient (pull to the neighbourhood's best); with "
+                       "acceleration time-varying its value at the start"),
+        choice_parameter("acceleration", "time-varying", {"constant", "time-varying"},
+                         "c1 and c2 constant, or linear from c1, c2 to c1_end, c2_end over the "
+                         "swarm's share of the run (Ratnaweera et al. 2004: the cognitive pull "
+                         "first, the social one later)"),
+        real_parameter("c1_end", 0.5, 0.0, 10.0, "acceleration = time-varying: the final c1"),
+        real_parameter("c2_end", 2.5, 0.0, 10.0, "acceleration = time-varying: the final c2"),
         real_parameter("velocity_fraction", 0.5, 0.0, 1.0,
                        "velocity limit as a fraction of each genotype range"),
         choice_parameter("topology", "global", {"global", "ring", "von-neumann"},
                          "whose best a particle follows: the swarm's, its ring neighbours' "
                          "(i-1, i+1), or its von Neumann neighbours' (i-1, i+1, i-c, i+c, "
                          "c = round(sqrt(population)))"),
-        integer_parameter("swarms", 2, 1, 1e6,
+        integer_parameter("swarms", 5, 1, 1e6,
                           "multi-swarm: independent sub-swarms (particle i in swarm i mod swarms) "
                           "each following its own best until merge_at; 1 = one swarm"),
-        real_parameter("merge_at", 0.7, 0.0, 1.0,
+        real_parameter("merge_at", 0.8, 0.0, 1.0,
                        "the fraction of the run's length after which every particle follows "
                        "the global best"),
         boolean_parameter("opposition", false,
@@ -73,6 +82,16 @@ std::vector<ParameterSpec> SpsoPlus::parameters() {
                           "evaluations of each local search"),
         real_parameter("local_search_step", 0.01, 1e-12, 1.0,
                        "the local search's first step, a fraction of each genotype range"),
+        integer_parameter("population_end", 50, 0, 1e7,
+                          "linear population size reduction: the swarm shrinks from population "
+                          "to this many particles over its share of the run, the worst personal "
+                          "bests going first (0, or not below population: it keeps its size)"),
+        real_parameter("polish", 0.05, 0.0, 0.9,
+                       "the final fraction of the run's length spent on a (1+1)-CMA-ES from the "
+                       "global best instead of the swarm (0 = never); the swarm's schedules "
+                       "then run over the rest"),
+        real_parameter("polish_step", 0.001, 1e-9, 1.0,
+                       "the polish's first step size, a fraction of each genotype range"),
     };
 }
 
@@ -81,6 +100,9 @@ SpsoPlus::SpsoPlus(Settings settings) : settings_(settings) {
         throw Error("spso-plus: population must be at least 2 (got " +
                     std::to_string(settings_.population) + ")");
     if (settings_.swarms < 1) throw Error("spso-plus: swarms must be at least 1 (got 0)");
+    if (settings_.population_end == 1)
+        throw Error(
+            "spso-plus: population_end must be 0 (no reduction) or at least 2 particles (got 1)");
     if (settings_.swarms > 1 && settings_.topology != Topology::global)
         throw Error(
             "spso-plus: swarms > 1 needs topology: global (each sub-swarm follows its "
@@ -98,6 +120,9 @@ SpsoPlus::Settings::Settings(const ParameterSet& p)
       inertia_end(p.real("w_end")),
       c1(p.real("c1")),
       c2(p.real("c2")),
+      time_varying_acceleration(p.text("acceleration") == "time-varying"),
+      c1_end(p.real("c1_end")),
+      c2_end(p.real("c2_end")),
       velocity_fraction(p.real("velocity_fraction")),
       topology(parse_topology(p.text("topology"))),
       swarms(std::size_t(p.integer("swarms"))),
@@ -109,7 +134,10 @@ SpsoPlus::Settings::Settings(const ParameterSet& p)
       restart_keeps_best(p.boolean("restart_keeps_best")),
       local_search_every(std::size_t(p.integer("local_search_every"))),
       local_search_evaluations(std::size_t(p.integer("local_search_evaluations"))),
-      local_search_step(p.real("local_search_step")) {}
+      local_search_step(p.real("local_search_step")),
+      population_end(std::size_t(p.integer("population_end"))),
+      polish(p.real("polish")),
+      polish_step(p.real("polish_step")) {}
 
 namespace {
 
@@ -130,9 +158,16 @@ class Swarm {
     void local_search();
     // Everything afresh but the global best's particle (or into an archive).
     void restart();
+    // Has the swarm's share of the run ended, so that the polish takes over (for good)?
+    bool polishing();
+    // One iteration's worth (a population's number of evaluations) of the polish.
+    void polish_iteration();
+    // Removes particles down to the population schedule's size for this point of the run.
+    void shrink();
     // The inertia for the next iteration, and the merge of the sub-swarms when it is due.
     void next_inertia_and_merge();
     const Fitness& global_best() const { return global_f_; }
+    Eigen::Index active() const { return active_; }
     // The run's answer: the global best, or the archive's when a restart left a better one.
     Fitness best_ever() const { return archive_f_ < global_f_ ? archive_f_ : global_f_; }
 
@@ -147,7 +182,13 @@ class Swarm {
     void keep_best_of_opposites();
     void recompute_swarm_bests();
     Eigen::Index neighbourhood_best(Eigen::Index i) const;
+    double swarm_fraction() const;
     double segment_fraction() const;
+    void begin_polish();
+    // The candidate's genotype from the polish's coordinates (each genotype range scaled to 1).
+    void polish_candidate();
+    void update_polish_shape(bool success);
+    void remove_particle(Eigen::Index i);
     void move(Eigen::Index i);
     // A particle's new personal best: also its sub-swarm's and the global one if better.
     void improve(Eigen::Index i, const Fitness& fi);
@@ -156,10 +197,12 @@ class Swarm {
     const SpsoPlus::Settings& settings_;
     SpsoPlus::Report& report_;
     const Eigen::Index D_, M_, K_;  // dimension, particles, sub-swarms (at most one per particle)
+    Eigen::Index active_;           // the particles still in the swarm (population_end)
+    std::vector<Eigen::Index> swarm_of_;  // each particle's sub-swarm
+    std::vector<Eigen::Index> members_;   // how many active particles each sub-swarm has
     const Bounds& box_;
     Random& rng_;
     const Vector range_, vmax_;
-    const Eigen::Index grid_;  // the von Neumann grid's row length
     Matrix X_, V_;
     std::vector<Fitness> f_;
     Matrix P_;  // personal bests
@@ -173,11 +216,23 @@ class Swarm {
     std::optional<detail::RunLength> length_;  // from the end of the initial population
     double segment_start_ = 0.0;               // run fraction at the last restart
     double w_;
-    double step_;  // the local search's step
+    double c1_, c2_;  // the acceleration coefficients of this iteration
+    double step_;     // the local search's step
     Vector candidate_;
     Matrix fresh_;
     Vector archive_;  // the best of the swarms that restarts have left behind
     Fitness archive_f_ = Run::worst();
+    // The polish: a (1+1)-CMA-ES (Igel, Suttorp & Hansen 2006) with the covariance held as a
+    // Cholesky factor A and its inverse (Suttorp, Hansen & Igel 2009), so each step is O(D^2)
+    // without a decomposition. Coordinates are scaled to the unit box.
+    bool polishing_ = false;
+    Vector polish_x_;  // the parent, scaled
+    double sigma_ = 0.0;
+    double success_rate_ = 0.0;
+    Matrix shape_, shape_inverse_;  // A and A^-1, C = A A^T
+    Vector path_;                   // the evolution path p_c
+    Vector z_, step_shape_, polish_y_, w_shape_;
+    Eigen::RowVectorXd row_;
 };
 
 Swarm::Swarm(Run& run, const SpsoPlus::Settings& settings, SpsoPlus::Report& report)
@@ -187,11 +242,13 @@ Swarm::Swarm(Run& run, const SpsoPlus::Settings& settings, SpsoPlus::Report& rep
       D_(Eigen::Index(run.dimension())),
       M_(Eigen::Index(settings.population)),
       K_(std::min(Eigen::Index(settings.swarms), M_)),
+      active_(M_),
+      swarm_of_(std::size_t(M_)),
+      members_(std::size_t(K_), 0),
       box_(run.bounds()),
       rng_(run.random()),
       range_(box_.upper - box_.lower),
       vmax_(settings.velocity_fraction * range_),
-      grid_(std::max<Eigen::Index>(1, Eigen::Index(std::lround(std::sqrt(double(M_)))))),
       X_(D_, M_),
       V_(Matrix::Zero(D_, M_)),
       f_(std::size_t(M_), Run::worst()),
@@ -199,9 +256,25 @@ Swarm::Swarm(Run& run, const SpsoPlus::Settings& settings, SpsoPlus::Report& rep
       sf_(std::size_t(K_), Run::worst()),
       merged_(K_ == 1),
       w_(settings.inertia),
+      c1_(settings.c1),
+      c2_(settings.c2),
       step_(settings.local_search_step),
       candidate_(D_),
-      fresh_(D_, M_) {}
+      fresh_(D_, M_),
+      polish_x_(D_),
+      shape_(D_, D_),
+      shape_inverse_(D_, D_),
+      path_(D_),
+      z_(D_),
+      step_shape_(D_),
+      polish_y_(D_),
+      w_shape_(D_),
+      row_(D_) {
+    for (Eigen::Index i = 0; i < M_; ++i) {
+        swarm_of_[std::size_t(i)] = i % K_;
+        ++members_[std::size_t(i % K_)];
+    }
+}
 
 void Swarm::initialize() {
     run_.initialize(X_);
@@ -241,8 +314,8 @@ void Swarm::keep_best_of_opposites() {
 
 void Swarm::recompute_swarm_bests() {
     std::fill(sf_.begin(), sf_.end(), Run::worst());
-    for (Eigen::Index i = 0; i < M_; ++i) {
-        const auto s = std::size_t(i % K_);
+    for (Eigen::Index i = 0; i < active_; ++i) {
+        const auto s = std::size_t(swarm_of_[std::size_t(i)]);
         if (sf_[s] == Run::worst() || pf_[std::size_t(i)] < sf_[s]) {
             sf_[s] = pf_[std::size_t(i)];
             S_.col(Eigen::Index(s)) = P_.col(i);
@@ -255,17 +328,26 @@ Eigen::Index Swarm::neighbourhood_best(Eigen::Index i) const {
         return pf_[std::size_t(b)] < pf_[std::size_t(a)] ? b : a;
     };
     Eigen::Index best = i;
-    best = better(best, (i + M_ - 1) % M_);
-    best = better(best, (i + 1) % M_);
+    const Eigen::Index m = active_;
+    best = better(best, (i + m - 1) % m);
+    best = better(best, (i + 1) % m);
     if (settings_.topology == SpsoPlus::Topology::von_neumann) {
-        best = better(best, (i + M_ - grid_ % M_) % M_);
-        best = better(best, (i + grid_) % M_);
+        const Eigen::Index grid =
+            std::max<Eigen::Index>(1, Eigen::Index(std::lround(std::sqrt(double(m)))));
+        best = better(best, (i + m - grid % m) % m);
+        best = better(best, (i + grid) % m);
     }
     return best;
 }
 
-double Swarm::segment_fraction() const {
+// The run's fraction, stretched so that the swarm's share (all but the polish) runs from 0 to 1.
+double Swarm::swarm_fraction() const {
     const double f_run = length_->fraction(run_);
+    return settings_.polish > 0.0 ? std::min(1.0, f_run / (1.0 - settings_.polish)) : f_run;
+}
+
+double Swarm::segment_fraction() const {
+    const double f_run = swarm_fraction();
     return segment_start_ < 1.0
                ? std::clamp((f_run - segment_start_) / (1.0 - segment_start_), 0.0, 1.0)
                : 1.0;
@@ -276,6 +358,11 @@ void Swarm::next_inertia_and_merge() {
         w_ *= settings_.inertia_damping;
     else
         w_ = settings_.inertia + (settings_.inertia_end - settings_.inertia) * segment_fraction();
+    if (settings_.time_varying_acceleration) {
+        const double t = segment_fraction();
+        c1_ = settings_.c1 + (settings_.c1_end - settings_.c1) * t;
+        c2_ = settings_.c2 + (settings_.c2_end - settings_.c2) * t;
+    }
     if (!merged_ && segment_fraction() >= settings_.merge_at) merged_ = true;
 }
 
@@ -285,9 +372,10 @@ void Swarm::move(Eigen::Index i) {
     for (Eigen::Index d = 0; d < D_; ++d) {
         const double r1 = rng_.uniform();
         const double r2 = rng_.uniform();
-        const double social = global_topology ? (merged_ ? global_[d] : S_(d, i % K_)) : P_(d, n);
-        double v = w_ * V_(d, i) + settings_.c1 * r1 * (P_(d, i) - X_(d, i)) +
-                   settings_.c2 * r2 * (social - X_(d, i));
+        const double social =
+            global_topology ? (merged_ ? global_[d] : S_(d, swarm_of_[std::size_t(i)])) : P_(d, n);
+        double v =
+            w_ * V_(d, i) + c1_ * r1 * (P_(d, i) - X_(d, i)) + c2_ * r2 * (social - X_(d, i));
         v = std::clamp(v, -vmax_[d], vmax_[d]);
         double x = X_(d, i) + v;
         if (x < box_.lower[d] || x > box_.upper[d]) {
@@ -302,7 +390,7 @@ void Swarm::move(Eigen::Index i) {
 void Swarm::improve(Eigen::Index i, const Fitness& fi) {
     pf_[std::size_t(i)] = fi;
     P_.col(i) = X_.col(i);
-    const auto s = std::size_t(i % K_);
+    const auto s = std::size_t(swarm_of_[std::size_t(i)]);
     if (fi < sf_[s]) {
         sf_[s] = fi;
         S_.col(Eigen::Index(s)) = X_.col(i);
@@ -315,7 +403,7 @@ void Swarm::improve(Eigen::Index i, const Fitness& fi) {
 }
 
 void Swarm::move_and_evaluate() {
-    for (Eigen::Index i = 0; i < M_ && run_.remaining_evaluations() > 0; ++i) {
+    for (Eigen::Index i = 0; i < active_ && run_.remaining_evaluations() > 0; ++i) {
         move(i);
         Fitness fi;
         count(report_.swarm_evaluations,
@@ -341,7 +429,7 @@ void Swarm::local_search() {
             global_f_ = fc;
             P_.col(owner_) = candidate_;
             pf_[std::size_t(owner_)] = fc;
-            const auto s = std::size_t(owner_ % K_);
+            const auto s = std::size_t(swarm_of_[std::size_t(owner_)]);
             if (fc < sf_[s]) {
                 sf_[s] = fc;
                 S_.col(Eigen::Index(s)) = candidate_;
@@ -355,43 +443,176 @@ void Swarm::local_search() {
 }
 
 void Swarm::restart() {
-    run_.initialize(fresh_);
+    // Only the particles still in the swarm are drawn afresh (population_end shrinks it).
+    const Eigen::Index m = active_;
+    auto fresh = fresh_.leftCols(m);
+    auto X = X_.leftCols(m);
+    const std::span<Fitness> f(f_.data(), std::size_t(m));
+    run_.initialize(fresh);
     if (!settings_.restart_keeps_best) {
         if (global_f_ < archive_f_ || archive_f_ == Run::worst()) {
             archive_ = global_;
             archive_f_ = global_f_;
         }
-        X_ = fresh_;
+        X = fresh;
         V_.setZero();
-        count(report_.swarm_evaluations, [&] { run_.evaluate(X_, f_); });
-        P_ = X_;
-        pf_ = f_;
-        owner_ = detail::best_index(std::span<const Fitness>(pf_));
-        global_ = P_.col(owner_);
-        global_f_ = pf_[std::size_t(owner_)];
+        count(report_.swarm_evaluations, [&] { run_.evaluate(X, f); });
+        owner_ = detail::best_index(std::span<const Fitness>(f));
+        global_ = X_.col(owner_);
+        global_f_ = f_[std::size_t(owner_)];
     } else {
-        for (Eigen::Index i = 0; i < M_; ++i)
-            if (i != owner_) X_.col(i) = fresh_.col(i);
-        X_.col(owner_) = global_;
+        for (Eigen::Index i = 0; i < m; ++i)
+            if (i != owner_) X.col(i) = fresh.col(i);
+        X.col(owner_) = global_;
         V_.setZero();
         const Fitness kept = global_f_;
-        count(report_.swarm_evaluations, [&] { run_.evaluate(X_, f_); });
+        count(report_.swarm_evaluations, [&] { run_.evaluate(X, f); });
         f_[std::size_t(owner_)] = kept;  // the same genotype re-evaluated: keep the verdict
-        P_ = X_;
-        pf_ = f_;
-        const Eigen::Index g = detail::best_index(std::span<const Fitness>(pf_));
-        if (pf_[std::size_t(g)] < global_f_) {
+        const Eigen::Index g = detail::best_index(std::span<const Fitness>(f));
+        if (f_[std::size_t(g)] < global_f_) {
             owner_ = g;
-            global_ = P_.col(g);
-            global_f_ = pf_[std::size_t(g)];
+            global_ = X_.col(g);
+            global_f_ = f_[std::size_t(g)];
         }
     }
+    P_.leftCols(m) = X;
+    std::copy(f.begin(), f.end(), pf_.begin());
     w_ = settings_.inertia;
-    segment_start_ = length_->fraction(run_);
+    c1_ = settings_.c1;
+    c2_ = settings_.c2;
+    segment_start_ = swarm_fraction();
     recompute_swarm_bests();
     merged_ = K_ == 1;
     step_ = settings_.local_search_step;
     ++report_.restarts;
+}
+
+// Linear population size reduction (as L-SHADE's, Tanabe & Fukunaga 2014): the swarm shrinks
+// from population to population_end over its share of the run, so the late, refining
+// iterations are more and cheaper. The particle with the worst personal best goes: until the
+// merge from the largest sub-swarm (so every sub-swarm keeps searching its own basin until the
+// bests are compared), then from the whole swarm. The global best's particle is skipped by name:
+// when every personal best ties (all infeasible) it could otherwise be the one picked.
+void Swarm::shrink() {
+    if (settings_.population_end == 0 || settings_.population_end >= settings_.population) return;
+    const double target =
+        double(M_) + (double(settings_.population_end) - double(M_)) * swarm_fraction();
+    const auto wanted = std::max<Eigen::Index>(Eigen::Index(std::lround(target)), 2);
+    while (active_ > wanted) {
+        Eigen::Index from = -1;  // the sub-swarm to take from; -1: any
+        if (!merged_) {
+            from = 0;
+            for (Eigen::Index s = 1; s < K_; ++s)
+                if (members_[std::size_t(s)] > members_[std::size_t(from)]) from = s;
+        }
+        Eigen::Index worst = -1;
+        for (Eigen::Index i = 0; i < active_; ++i) {
+            if (i == owner_ || (from >= 0 && swarm_of_[std::size_t(i)] != from)) continue;
+            if (worst < 0 || pf_[std::size_t(worst)] < pf_[std::size_t(i)]) worst = i;
+        }
+        if (worst < 0) return;
+        remove_particle(worst);
+    }
+}
+
+// Moves the last active particle into slot i (so the active ones stay the first columns).
+void Swarm::remove_particle(Eigen::Index i) {
+    --members_[std::size_t(swarm_of_[std::size_t(i)])];
+    const Eigen::Index last = active_ - 1;
+    if (i != last) {
+        X_.col(i) = X_.col(last);
+        V_.col(i) = V_.col(last);
+        P_.col(i) = P_.col(last);
+        f_[std::size_t(i)] = f_[std::size_t(last)];
+        pf_[std::size_t(i)] = pf_[std::size_t(last)];
+        swarm_of_[std::size_t(i)] = swarm_of_[std::size_t(last)];
+        if (owner_ == last) owner_ = i;
+    }
+    --active_;
+    ++report_.removed_particles;
+}
+
+bool Swarm::polishing() {
+    // Nothing to polish while every solution so far ties at +inf: the swarm goes on searching.
+    if (!polishing_ && settings_.polish > 0.0 &&
+        length_->fraction(run_) >= 1.0 - settings_.polish && global_f_.informative())
+        begin_polish();
+    return polishing_;
+}
+
+void Swarm::begin_polish() {
+    polishing_ = true;
+    polish_x_ = ((global_ - box_.lower).array() / range_.array()).matrix();
+    sigma_ = settings_.polish_step;
+    success_rate_ = 2.0 / 11.0;  // the target rate
+    shape_.setIdentity();
+    shape_inverse_.setIdentity();
+    path_.setZero();
+}
+
+void Swarm::polish_candidate() {
+    for (Eigen::Index d = 0; d < D_; ++d)
+        z_[d] = rng_.normal();
+    step_shape_.noalias() = shape_ * z_;
+    for (Eigen::Index d = 0; d < D_; ++d) {
+        polish_y_[d] = std::clamp(polish_x_[d] + sigma_ * step_shape_[d], 0.0, 1.0);
+        candidate_[d] = box_.lower[d] + range_[d] * polish_y_[d];
+    }
+}
+
+// The step-size rule and, after a success, the rank-one update of C = A A^T along the evolution
+// path, with the constants of Igel et al. (2006) for dimension D.
+void Swarm::update_polish_shape(bool success) {
+    const double n = double(D_);
+    const double damping = 1.0 + n / 2.0, target = 2.0 / 11.0, rate_learning = 1.0 / 12.0;
+    const double path_learning = 2.0 / (n + 2.0), covariance_learning = 2.0 / (n * n + 6.0);
+    const double threshold = 0.44;
+    success_rate_ = (1.0 - rate_learning) * success_rate_ + rate_learning * (success ? 1.0 : 0.0);
+    sigma_ *= std::exp((success_rate_ - target) / (damping * (1.0 - target)));
+    sigma_ = std::clamp(sigma_, 1e-12, 1.0);
+    if (!success) return;
+    double alpha = 1.0 - covariance_learning;
+    if (success_rate_ < threshold) {
+        path_ = (1.0 - path_learning) * path_ +
+                std::sqrt(path_learning * (2.0 - path_learning)) * step_shape_;
+    } else {
+        path_ *= 1.0 - path_learning;
+        alpha += covariance_learning * path_learning * (2.0 - path_learning);
+    }
+    // C' = alpha C + beta p p^T with w = A^-1 p.
+    const double beta = covariance_learning;
+    w_shape_.noalias() = shape_inverse_ * path_;
+    const double w2 = w_shape_.squaredNorm();
+    const double a = std::sqrt(alpha);
+    if (!(w2 > 0.0)) {
+        shape_ *= a;
+        shape_inverse_ /= a;
+        return;
+    }
+    const double root = std::sqrt(1.0 + beta / alpha * w2);
+    row_.noalias() = w_shape_.transpose() * shape_inverse_;
+    shape_ *= a;
+    shape_.noalias() += (a / w2 * (root - 1.0)) * path_ * w_shape_.transpose();
+    shape_inverse_ /= a;
+    shape_inverse_.noalias() -= (1.0 / (a * w2) * (1.0 - 1.0 / root)) * w_shape_ * row_;
+}
+
+void Swarm::polish_iteration() {
+    for (Eigen::Index k = 0; k < active_ && run_.remaining_evaluations() > 0; ++k) {
+        polish_candidate();
+        Fitness fc;
+        count(report_.polish_evaluations, [&] {
+            fc = run_.evaluate_one(std::span<const double>(candidate_.data(), std::size_t(D_)));
+        });
+        const bool success = !(global_f_ < fc);  // ties move on (plateaus), as in the ES
+        if (success) {
+            if (fc < global_f_) ++report_.polish_successes;
+            polish_x_ = polish_y_;
+            global_ = candidate_;
+            global_f_ = fc;
+        }
+        update_polish_shape(success);
+    }
 }
 
 }  // namespace
@@ -407,6 +628,11 @@ SpsoPlus::Report SpsoPlus::optimize_with_report(Run& run) const {
     std::size_t stagnant = 0;
     std::uint64_t iteration = 0;
     while (!run.should_stop()) {
+        if (swarm.polishing()) {
+            swarm.polish_iteration();
+            run.end_iteration();
+            continue;
+        }
         swarm.move_and_evaluate();
         ++iteration;
         if (settings_.local_search_every > 0 && iteration % settings_.local_search_every == 0)
@@ -419,9 +645,10 @@ SpsoPlus::Report SpsoPlus::optimize_with_report(Run& run) const {
             ++stagnant;
         }
         swarm.next_inertia_and_merge();
+        swarm.shrink();
         if (settings_.restart_after > 0 && stagnant >= settings_.restart_after &&
             run.remaining_evaluations() >
-                std::uint64_t(settings_.restart_after) * std::uint64_t(settings_.population)) {
+                std::uint64_t(settings_.restart_after) * std::uint64_t(swarm.active())) {
             swarm.restart();
             reference = swarm.global_best();
             stagnant = 0;

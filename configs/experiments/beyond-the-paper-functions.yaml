@@ -41,4 +41,4 @@ problems:
   - {name: styblinski-tang, label: styblinski-tang-30, dimension: 30, shift: random, shift_seed: 10, termination: *d30}
 algorithms:
   - {name: spso, label: spso-chain, population: 50, encoding: spherical-chain, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
-  - {name: spso-plus, label: spso-plus-chain, population: 50, encoding: spherical-chain, swarms: 1, w: 0.9, w_end: 0.2, c1: 1.49618, c2: 1.49618}
+  - {name: spso-plus, label: spso-plus-chain, population: 50, encoding: spherical-chain, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}

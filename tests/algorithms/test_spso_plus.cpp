@@ -16,14 +16,18 @@ using algorithms::SpsoPlus;
 
 namespace {
 
-// Every mechanism off: one swarm, global best, damped inertia, no opposition, restart or local
-// search.
+// Every mechanism off: one swarm, global best, damped inertia, constant c1 and c2, the
+// population's size kept, no opposition, restart, local search or polish.
 SpsoPlus::Settings plain(std::size_t population) {
     SpsoPlus::Settings s;
     s.population = population;
     s.swarms = 1;
     s.opposition = false;
     s.inertia_schedule = SpsoPlus::Inertia::damped;
+    s.time_varying_acceleration = false;
+    s.c1 = s.c2 = 1.5;
+    s.population_end = 0;
+    s.polish = 0.0;
     return s;
 }
 
@@ -33,6 +37,7 @@ struct Outcome {
     Vector run_best_genotype;
     std::uint64_t evaluations = 0;
     std::uint64_t initial_evaluations = 0;  // counted at the end of the initial population
+    std::uint64_t iterations = 0;
 };
 
 struct InitialCount final : Observer {
@@ -58,6 +63,7 @@ Outcome run_spso_plus(const SpsoPlus::Settings& settings, const AnyProblem& prob
     out.run_best = run.best();
     out.run_best_genotype = run.best_genotype();
     out.evaluations = run.evaluations();
+    out.iterations = run.iteration();
     out.initial_evaluations = initial.evaluations;
     return out;
 }
@@ -81,7 +87,7 @@ TEST_CASE("spso-plus is registered next to the faithful spso, with its encoding 
 TEST_CASE("spso-plus: the same seed gives the same numbers, another seed others",
           "[algorithms][spso-plus]") {
     const AnyProblem problem = ToyPath{};
-    SpsoPlus::Settings s;  // the defaults: sub-swarms and opposition on
+    SpsoPlus::Settings s;  // the defaults: sub-swarms, the schedules, the shrinking and the polish
     s.population = 30;
     s.restart_after = 5;
     s.restart_tolerance = 1e-3;
@@ -209,4 +215,131 @@ TEST_CASE("spso-plus: the linear inertia schedule changes the search", "[algorit
     const Outcome linear = run_spso_plus(s, problem, evaluations(4000), 4);
     CHECK(linear.run_best_genotype != damped.run_best_genotype);
     CHECK(linear.run_best.cost < 1e-2);
+}
+
+TEST_CASE("spso-plus: time-varying acceleration moves c1 and c2 from their start to their end",
+          "[algorithms][spso-plus]") {
+    const AnyProblem problem = ShiftedSphere(5);
+    SpsoPlus::Settings s = plain(20);
+    const Outcome constant = run_spso_plus(s, problem, evaluations(4000), 6);
+    s.time_varying_acceleration = true;
+    SECTION("ends equal to the starts: the constant coefficients, number for number") {
+        s.c1_end = s.c1;
+        s.c2_end = s.c2;
+        const Outcome same = run_spso_plus(s, problem, evaluations(4000), 6);
+        CHECK(same.run_best_genotype == constant.run_best_genotype);
+        CHECK(same.run_best.cost == constant.run_best.cost);
+    }
+    SECTION("the cognitive pull first, the social one later: another search that converges") {
+        s.c1 = 2.5;
+        s.c2 = 0.5;
+        s.c1_end = 0.5;
+        s.c2_end = 2.5;
+        const Outcome varying = run_spso_plus(s, problem, evaluations(4000), 6);
+        CHECK(varying.run_best_genotype != constant.run_best_genotype);
+        CHECK(varying.run_best.cost < 1e-2);
+    }
+}
+
+TEST_CASE("spso-plus: the swarm shrinks to population_end within the same budget",
+          "[algorithms][spso-plus]") {
+    const AnyProblem problem = ShiftedSphere(5);
+    SpsoPlus::Settings s = plain(40);
+    const Outcome kept = run_spso_plus(s, problem, evaluations(8000), 9);
+    CHECK(kept.report.removed_particles == 0);
+    CHECK(kept.iterations == (8000 - 40) / 40);
+
+    s.population_end = 10;
+    const Outcome shrunk = run_spso_plus(s, problem, evaluations(8000), 9);
+    CHECK(shrunk.evaluations == 8000);  // exactly the budget
+    CHECK(shrunk.report.swarm_evaluations == 8000);
+    CHECK(shrunk.report.removed_particles == 30);
+    // Fewer particles per iteration late in the run: more iterations for the same evaluations.
+    // The size falls linearly in the evaluations spent, N(f) = 40 - 30 f, so the 7960 after the
+    // initial population make 7960 * ln(4) / 30 = 368 iterations instead of 199.
+    CHECK(shrunk.iterations >= 363);
+    CHECK(shrunk.iterations <= 373);
+    CHECK(shrunk.report.global_best == shrunk.run_best);
+
+    SECTION("with sub-swarms, each keeps particles until the merge") {
+        s.swarms = 4;
+        s.merge_at = 1.0;  // never merged: every sub-swarm must survive to the end
+        const Outcome o = run_spso_plus(s, problem, evaluations(8000), 9);
+        CHECK(o.evaluations == 8000);
+        CHECK(o.report.removed_particles == 30);
+        CHECK(o.report.global_best == o.run_best);
+    }
+    SECTION("population_end at or above population: the population stays, number for number") {
+        s.population_end = 40;
+        const Outcome same = run_spso_plus(s, problem, evaluations(8000), 9);
+        CHECK(same.report.removed_particles == 0);
+        CHECK(same.run_best_genotype == kept.run_best_genotype);
+        s.population_end = 400;
+        CHECK(run_spso_plus(s, problem, evaluations(8000), 9).run_best_genotype ==
+              kept.run_best_genotype);
+    }
+    SECTION("with restarts, only the particles left are drawn afresh, in the budget") {
+        s.restart_after = 3;
+        s.restart_tolerance = 0.5;
+        const Outcome o = run_spso_plus(s, problem, evaluations(8000), 9);
+        CHECK(o.report.restarts > 0);
+        CHECK(o.evaluations == 8000);
+        CHECK(o.report.swarm_evaluations == 8000);
+        CHECK(o.report.global_best == o.run_best);
+    }
+}
+
+TEST_CASE("spso-plus: the polish spends the run's last fraction from the global best",
+          "[algorithms][spso-plus]") {
+    const AnyProblem problem = ShiftedSphere(6);
+    SpsoPlus::Settings s = plain(20);
+    // A swarm that converges slowly (constant inertia 0.9), on a budget too short for it.
+    s.inertia_damping = 1.0;
+    s.inertia = 0.9;
+    const Outcome off = run_spso_plus(s, problem, evaluations(2010), 12);
+    CHECK(off.report.polish_evaluations == 0);
+    CHECK(off.run_best.cost > 1e-3);
+
+    s.polish = 0.25;
+    s.polish_step = 0.01;
+    const Outcome on = run_spso_plus(s, problem, evaluations(2010), 12);
+    CHECK(on.evaluations == 2010);  // exactly the budget
+    CHECK(on.report.swarm_evaluations + on.report.polish_evaluations == on.evaluations);
+    // It starts at the first iteration boundary past 75 % of the 1990 evaluations after the
+    // initial population (iteration 75, 1500 spent), so it gets the last quarter less at most
+    // one iteration (20 evaluations).
+    CHECK(on.report.polish_evaluations == 490);
+    CHECK(on.report.polish_successes > 0);
+    CHECK(on.report.global_best == on.run_best);
+    // On the sphere the (1+1)-CMA-ES's quarter does better than the swarm's.
+    CHECK(on.run_best.cost < off.run_best.cost);
+
+    SECTION("a run limited by iterations: the polish takes the last iterations") {
+        const Outcome it = run_spso_plus(s, problem, iterations(100), 12);
+        CHECK(it.iterations == 100);
+        CHECK(it.report.polish_evaluations == 25 * 20);
+        CHECK(it.report.global_best == it.run_best);
+    }
+    SECTION("nothing to polish while every solution is infeasible: the swarm goes on") {
+        const AnyProblem infinite = InfiniteEverywhere(6);
+        const Outcome o = run_spso_plus(s, infinite, evaluations(3000), 12);
+        CHECK(o.evaluations == 3000);
+        CHECK(o.report.polish_evaluations == 0);
+        CHECK(o.report.swarm_evaluations == 3000);
+    }
+}
+
+TEST_CASE("spso-plus: bad values of the new parameters are refused with their names",
+          "[algorithms][spso-plus]") {
+    CHECK_THROWS_WITH(make_algorithm("spso-plus", {{"population_end", std::int64_t(1)}}),
+                      Catch::Contains("population_end"));
+    CHECK_THROWS_WITH(make_algorithm("spso-plus", {{"population_end", std::int64_t(-5)}}),
+                      Catch::Contains("population_end"));
+    CHECK_THROWS_WITH(make_algorithm("spso-plus", {{"polish", 0.95}}), Catch::Contains("polish"));
+    CHECK_THROWS_WITH(make_algorithm("spso-plus", {{"polish_step", 0.0}}),
+                      Catch::Contains("polish_step"));
+    CHECK_THROWS_WITH(make_algorithm("spso-plus", {{"acceleration", std::string("sometimes")}}),
+                      Catch::Contains("acceleration"));
+    CHECK_THROWS_WITH(make_algorithm("spso-plus", {{"c2_end", -1.0}}), Catch::Contains("c2_end"));
+    CHECK_NOTHROW(make_algorithm("spso-plus", {{"population_end", std::int64_t(0)}}));
 }

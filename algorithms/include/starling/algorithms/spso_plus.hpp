@@ -61,6 +61,9 @@ class SpsoPlus {
         double inertia_end;      // w_end: the linear schedule's final inertia
         double c1;
         double c2;
+        bool time_varying_acceleration;  // acceleration: time-varying
+        double c1_end;
+        double c2_end;
         double velocity_fraction;
         Topology topology;
         std::size_t swarms;        // independent sub-swarms until merge_at
@@ -73,6 +76,9 @@ class SpsoPlus {
         std::size_t local_search_every;  // 0 = no local search
         std::size_t local_search_evaluations;
         double local_search_step;
+        std::size_t population_end;  // 0 = the population stays
+        double polish;               // final fraction of the run for the (1+1)-CMA-ES; 0 = none
+        double polish_step;
     };
 
     explicit SpsoPlus(Settings settings);
@@ -85,6 +91,9 @@ class SpsoPlus {
                                               // restarts
         std::uint64_t local_search_evaluations = 0;
         std::uint64_t local_search_successes = 0;
+        std::uint64_t removed_particles = 0;
+        std::uint64_t polish_evaluations = 0;
+        std::uint64_t polish_successes = 0;
         Fitness global_best;  // the swarm's global best at the end
     };
 
