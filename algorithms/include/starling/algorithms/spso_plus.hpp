@@ -2,8 +2,9 @@
 // spso-plus: the paper's PSO loop (inertia, c1, c2, velocity limit, velocity mirroring,
 // asynchronous update; pso.hpp) with mechanisms against the premature convergence the paper
 // names in its section 5.5. Each mechanism is one parameter, so an ablation switches it off; with
-// every mechanism off (swarms 1, topology global, inertia damped, opposition off, restart_after
-// 0, local_search_every 0) it moves the swarm like `pso` does, though it draws its random numbers
+// every mechanism off (swarms 1, topology global, inertia damped, acceleration constant,
+// population_end 0, polish 0, opposition off, restart_after 0, local_search_every 0) it moves
+// the swarm like `pso` does, though it draws its random numbers
 // in its own order (the same seed does not give the same numbers as `spso`).
 //
 //   topology            global | ring | von-neumann: the social attractor of a particle is the
@@ -16,28 +17,42 @@
 //                       ring or von Neumann topology the neighbourhood stays within the sub-swarm's
 //                       index order and this only sets when the global best takes over. 1 = off.
 //   inertia             damped (w times w_damping every iteration, the paper) | linear (from w to
-//                       w_end over the run's length).
+//                       w_end over the swarm's share of the run).
+//   acceleration        constant | time-varying (Ratnaweera, Halgamuge & Watson 2004): c1 falls
+//                       linearly from c1 to c1_end and c2 rises from c2 to c2_end over the swarm's
+//                       share of the run, so particles first search around their own bests and
+//                       only later gather at the social one.
+//   population_end      linear population size reduction (as L-SHADE's): the swarm shrinks from
+//                       population to population_end particles over its share of the run (the
+//                       worst personal best goes; before the merge from the largest sub-swarm),
+//                       so the late, refining iterations are more. 0, or a value not below
+//                       population, keeps the size.
+//   polish              the last fraction of the run's length goes to a (1+1)-CMA-ES (Igel,
+//                       Suttorp & Hansen 2006, Cholesky-factor form) started at the global best
+//                       with step polish_step x each genotype range; its evaluations count in the
+//                       budget, one iteration being a population's worth of them. It does not
+//                       start while every solution is infeasible. 0 = off.
 //   opposition          opposition-based initialisation (Rahnamayan et al. 2008): the initial
 //                       population and its opposite (lower + upper - x) are evaluated and the best
 //                       half kept; the extra evaluations count in the budget.
 //   restart_after       re-diversification on stagnation: after this many iterations in which the
 //                       global best improved by less than restart_tolerance (relative), every
 //                       particle but the one holding the global best is drawn afresh from the run's
-//                       initial distribution, velocities are zeroed and the inertia schedule starts
-//                       again. The global best is kept: as a particle of the new swarm
-//                       (restart_keeps_best, the default), or only in an archive, so that the
-//                       fresh swarm is not drawn back into the old basin (the archive's best is
-//                       the run's answer if nothing better is found). 0 = off.
+//                       initial distribution, velocities are zeroed and the inertia and
+//                       acceleration schedules start again. The global best is kept: as a particle
+//                       of the new swarm (restart_keeps_best, the default), or only in an archive,
+//                       so that the fresh swarm is not drawn back into the old basin (the archive's
+//                       best is the run's answer if nothing better is found). 0 = off.
 //   local_search_every  every this many iterations, a (1+1)-ES with the 1/5th success rule spends
 //                       local_search_evaluations evaluations on the global best (step
 //                       local_search_step x each genotype range to start with, kept between
 //                       calls, reset on restart). Its evaluations count in the budget. 0 = off.
 //
-// The defaults (inertia linear from 1.0 to 0.1, 2 sub-swarms merged at 70 % of the run, every
+// The defaults (5 sub-swarms merged at 80 % of the run, inertia linear from 1.0 to 0.2, c1 from
+// 2.5 to 0.5 and c2 from 0.5 to 2.5, 500 particles shrinking to 50, the last 5 % polished; every
 // other mechanism off) are what the experiments in docs/algorithms.md ("spso-plus") chose on
-// christmas-ref and the rebuilt scenarios. swarms: 8 nearly removes christmas-ref's eastern
-// route but loses on six of the sixteen rebuilt cells; swarms: 1 wins more cells but keeps the
-// eastern route in about a third of the runs.
+// christmas-ref and the rebuilt scenarios: more sub-swarms keep christmas-ref off its eastern
+// route but lose on the narrow-pass scenarios; fewer win there but leave some runs east.
 //
 // Solutions compare by the run's constraint rule (constraints.hpp), like every optimizer.
 
