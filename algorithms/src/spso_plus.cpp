@@ -4,6 +4,7 @@
 #include "detail/run_length.hpp"
 
 #include "starling/core/registry.hpp"
+#include "starling/core/vector_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -414,7 +415,7 @@ void Swarm::move_and_evaluate() {
 
 void Swarm::local_search() {
     if (!global_f_.informative()) return;  // nothing to climb: every solution so far ties at +inf
-    const double up = std::exp(1.0 / 3.0), down = std::exp(-1.0 / 12.0);
+    const double up = vector_math::exp(1.0 / 3.0), down = vector_math::exp(-1.0 / 12.0);
     for (std::size_t k = 0; k < settings_.local_search_evaluations; ++k) {
         if (run_.remaining_evaluations() == 0) return;
         for (Eigen::Index d = 0; d < D_; ++d)
@@ -568,7 +569,7 @@ void Swarm::update_polish_shape(bool success) {
     const double path_learning = 2.0 / (n + 2.0), covariance_learning = 2.0 / (n * n + 6.0);
     const double threshold = 0.44;
     success_rate_ = (1.0 - rate_learning) * success_rate_ + rate_learning * (success ? 1.0 : 0.0);
-    sigma_ *= std::exp((success_rate_ - target) / (damping * (1.0 - target)));
+    sigma_ *= vector_math::exp((success_rate_ - target) / (damping * (1.0 - target)));
     sigma_ = std::clamp(sigma_, 1e-12, 1.0);
     if (!success) return;
     double alpha = 1.0 - covariance_learning;

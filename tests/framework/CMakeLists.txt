@@ -6,3 +6,6 @@ add_dependencies(cli_tests starling)
 # The layers of docs/architecture.md: no include points upward.
 add_test(NAME "framework: includes follow the layers"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
+# The same bits on every machine: no code whose results feed a run calls glibc's varying libm.
+add_test(NAME "framework: results use the portable math functions"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_portable_math.py ${PROJECT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 
 #include "starling/core/error.hpp"
 #include "starling/core/random.hpp"
+#include "starling/core/vector_math.hpp"
 #include "starling/path_planning/terrain/terrain.hpp"
 #include "terrain_cache.hpp"
 
@@ -142,15 +143,17 @@ std::shared_ptr<const Terrain> make_synthetic(const SyntheticTerrainOptions& o) 
         for (std::size_t c = 0; c < columns; ++c) {
             const double x = double(c) * o.resolution;
             double v = tilt *
-                       ((x - o.width / 2) * std::cos(tilt_angle) +
-                        (y - o.depth / 2) * std::sin(tilt_angle)) /
+                       ((x - o.width / 2) * vector_math::cos(tilt_angle) +
+                        (y - o.depth / 2) * vector_math::sin(tilt_angle)) /
                        diagonal;
             for (const Landform& f : forms) {
                 const double dx = x - f.x, dy = y - f.y;
-                const double u = (dx * std::cos(f.angle) + dy * std::sin(f.angle)) / f.along;
-                const double w = (-dx * std::sin(f.angle) + dy * std::cos(f.angle)) / f.across;
+                const double u =
+                    (dx * vector_math::cos(f.angle) + dy * vector_math::sin(f.angle)) / f.along;
+                const double w =
+                    (-dx * vector_math::sin(f.angle) + dy * vector_math::cos(f.angle)) / f.across;
                 const double q = 0.5 * (u * u + w * w);
-                if (q < 40.0) v += f.amplitude * std::exp(-q);
+                if (q < 40.0) v += f.amplitude * vector_math::exp(-q);
             }
             for (const ValueNoise& noise : texture)
                 v += noise(x, y);
