@@ -7,37 +7,85 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace starling::algorithms {
 
 namespace {
 
-// Bounded simulated binary crossover of one coordinate pair (Deb & Agrawal 1995; the bounded
-// spread as in Deb's NSGA-II): the children spread around the parents with a polynomial
-// distribution of index eta, narrower near a bound so that they stay inside [lo, hi].
-void sbx(double& y1, double& y2, double lo, double hi, double eta, Random& rng) {
-    if (rng.uniform() >= 0.5) return;
-    const double a = std::min(y1, y2);
-    const double b = std::max(y1, y2);
-    const double gap = b - a;
-    const double u = rng.uniform();
-    if (gap <= 1e-14 * std::max(1.0, hi - lo)) return;
-    const double exponent = 1.0 / (eta + 1.0);
-    auto spread = [&](double beta) {
-        const double alpha = 2.0 - vector_math::pow(beta, -(eta + 1.0));
-        return u <= 1.0 / alpha ? vector_math::pow(u * alpha, exponent)
-                                : vector_math::pow(1.0 / (2.0 - u * alpha), exponent);
-    };
-    double c1 = 0.5 * ((a + b) - spread(1.0 + 2.0 * (a - lo) / gap) * gap);
-    double c2 = 0.5 * ((a + b) + spread(1.0 + 2.0 * (hi - b) / gap) * gap);
-    c1 = std::clamp(c1, lo, hi);
-    c2 = std::clamp(c2, lo, hi);
-    if (rng.uniform() < 0.5) std::swap(c1, c2);
-    y1 = c1;
-    y2 = c2;
-}
+// Bounded simulated binary crossover of two parents (Deb & Agrawal 1995; the bounded spread as
+// in Deb's NSGA-II): each coordinate pair is crossed with probability 1/2, the children spread
+// around the parents with a polynomial distribution of index eta, narrower near a bound so that
+// they stay inside [lo, hi]. The four powers of a crossed coordinate are most of a GA run's time
+// taken one at a time, so a pair is crossed in three passes: the random draws, coordinate by
+// coordinate in the order of the one-coordinate-at-a-time algorithm; the powers, in two calls on
+// the vector units; the children. The same numbers, bit for bit, as one coordinate at a time.
+class SimulatedBinaryCrossover {
+  public:
+    explicit SimulatedBinaryCrossover(std::size_t dimension)
+        : coordinate_(dimension),
+          u_(dimension),
+          swap_(dimension),
+          base_(2 * dimension),
+          exponent_(2 * dimension),
+          power_(2 * dimension) {}
+
+    void cross(Vector& y1, Vector& y2, const Bounds& box, double eta, Random& rng) {
+        std::size_t crossed = 0;
+        for (Eigen::Index d = 0; d < y1.size(); ++d) {
+            if (rng.uniform() >= 0.5) continue;
+            const double lo = box.lower[d], hi = box.upper[d];
+            const double a = std::min(y1[d], y2[d]);
+            const double b = std::max(y1[d], y2[d]);
+            const double gap = b - a;
+            const double u = rng.uniform();
+            if (gap <= 1e-14 * std::max(1.0, hi - lo)) continue;
+            coordinate_[crossed] = d;
+            u_[crossed] = u;
+            swap_[crossed] = rng.uniform() < 0.5;
+            // The spread factors beta of the lower and the upper child.
+            base_[2 * crossed] = 1.0 + 2.0 * (a - lo) / gap;
+            base_[2 * crossed + 1] = 1.0 + 2.0 * (hi - b) / gap;
+            ++crossed;
+        }
+        if (crossed == 0) return;
+        const std::span<double> base(base_.data(), 2 * crossed);
+        const std::span<double> exponent(exponent_.data(), 2 * crossed);
+        const std::span<double> power(power_.data(), 2 * crossed);
+        // alpha = 2 - beta^-(eta + 1), then the spread (u alpha)^(1 / (eta + 1)) or
+        // (1 / (2 - u alpha))^(1 / (eta + 1)).
+        std::fill(exponent.begin(), exponent.end(), -(eta + 1.0));
+        vector_math::pow(base, exponent, power);
+        for (std::size_t k = 0; k < 2 * crossed; ++k) {
+            const double alpha = 2.0 - power[k];
+            const double u = u_[k / 2];
+            base[k] = u <= 1.0 / alpha ? u * alpha : 1.0 / (2.0 - u * alpha);
+        }
+        std::fill(exponent.begin(), exponent.end(), 1.0 / (eta + 1.0));
+        vector_math::pow(base, exponent, power);
+        for (std::size_t k = 0; k < crossed; ++k) {
+            const Eigen::Index d = coordinate_[k];
+            const double lo = box.lower[d], hi = box.upper[d];
+            const double a = std::min(y1[d], y2[d]);
+            const double b = std::max(y1[d], y2[d]);
+            const double gap = b - a;
+            double c1 = std::clamp(0.5 * ((a + b) - power[2 * k] * gap), lo, hi);
+            double c2 = std::clamp(0.5 * ((a + b) + power[2 * k + 1] * gap), lo, hi);
+            if (swap_[k]) std::swap(c1, c2);
+            y1[d] = c1;
+            y2[d] = c2;
+        }
+    }
+
+  private:
+    std::vector<Eigen::Index> coordinate_;  // the crossed coordinates, in order
+    std::vector<double> u_;
+    std::vector<bool> swap_;
+    std::vector<double> base_, exponent_, power_;  // two per crossed coordinate
+};
 
 // BLX-alpha: both children uniform in the parents' interval widened by alpha on each side.
 void blend(double& y1, double& y2, double lo, double hi, double alpha, Random& rng) {
@@ -190,6 +238,7 @@ void Ga::optimize(Run& run) const {
     std::vector<Fitness> next_f(N);
     std::vector<std::size_t> order;
     Vector child1(D), child2(D);
+    SimulatedBinaryCrossover sbx{std::size_t(D)};
 
     auto select = [&]() {
         std::size_t winner = std::size_t(rng.below(N));
@@ -228,14 +277,12 @@ void Ga::optimize(Run& run) const {
             child1 = X.col(select());
             child2 = X.col(select());
             if (rng.uniform() < settings_.crossover_rate) {
-                for (Eigen::Index d = 0; d < D; ++d) {
-                    if (settings_.crossover == Crossover::sbx)
-                        sbx(child1[d], child2[d], box.lower[d], box.upper[d], settings_.sbx_eta,
-                            rng);
-                    else
+                if (settings_.crossover == Crossover::sbx)
+                    sbx.cross(child1, child2, box, settings_.sbx_eta, rng);
+                else
+                    for (Eigen::Index d = 0; d < D; ++d)
                         blend(child1[d], child2[d], box.lower[d], box.upper[d],
                               settings_.blend_alpha, rng);
-                }
             }
             mutate(child1);
             mutate(child2);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace starling::algorithms {
 
@@ -50,17 +51,27 @@ void Qpso::optimize(Run& run) const {
     run.end_initialization();
     const detail::RunLength length(run, 10000 * std::uint64_t(D));
 
+    // A particle's 3 D random numbers are drawn in one block, in the order the update uses them
+    // (for each coordinate: the attractor's mix, the spread's draw, the sign); the D logarithms
+    // are then taken in one call on the vector units. The same numbers as one at a time.
+    const auto dimension = std::size_t(D);
+    std::vector<double> draws(3 * dimension), spread_draws(dimension), logarithms(dimension);
     while (!run.should_stop()) {
         const double beta = settings_.beta_start +
                             (settings_.beta_end - settings_.beta_start) * length.fraction(run);
         mbest = P.rowwise().mean();
         for (Eigen::Index i = 0; i < M; ++i) {
+            rng.uniform(draws);
+            for (std::size_t d = 0; d < dimension; ++d)
+                spread_draws[d] = 1.0 - draws[3 * d + 1];  // Random::uniform_open_zero()
+            vector_math::log(spread_draws, logarithms);
             for (Eigen::Index d = 0; d < D; ++d) {
-                const double a = rng.uniform();
+                const double a = draws[std::size_t(3 * d)];
                 const double attractor = a * P(d, i) + (1.0 - a) * global[d];
-                const double spread = beta * std::abs(mbest[d] - X(d, i)) *
-                                      -vector_math::log(rng.uniform_open_zero());
-                const double x = rng.uniform() < 0.5 ? attractor + spread : attractor - spread;
+                const double spread =
+                    beta * std::abs(mbest[d] - X(d, i)) * -logarithms[std::size_t(d)];
+                const double x =
+                    draws[std::size_t(3 * d + 2)] < 0.5 ? attractor + spread : attractor - spread;
                 X(d, i) = std::clamp(x, box.lower[d], box.upper[d]);
             }
         }

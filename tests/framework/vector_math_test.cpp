@@ -183,3 +183,66 @@ TEST_CASE("vector atan2: every width gives the scalar function's bits, close to 
     CHECK_THROWS_WITH(vm::atan2(y, x, shorter),
                       Catch::Contains("atan2: arrays of different sizes"));
 }
+
+TEST_CASE("vector log and pow: every width gives the one-value functions' bits", "[vector_math]") {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double tiny = std::numeric_limits<double>::denorm_min();
+    // log: QPSO takes it of uniform draws in (0, 1]; the specials are its edges.
+    std::vector<double> x = {1.0, 0.0, -0.0, -1.0, inf, -inf, nan, tiny, 1e-300, 1e300, 0.5};
+    // pow: GA's crossover and mutation raise numbers in [0, 2] to powers like -(eta + 1) and
+    // 1 / (eta + 1); the specials are IEEE's edge cases.
+    std::vector<double> base = {0.0, -0.0, 1.0, -1.0, 2.0, -2.0, inf, 0.5, nan, 1.0, tiny, -8.0};
+    std::vector<double> power = {-16.0, 3.0,  nan, inf, 0.0625, 0.5,
+                                 -1.0,  -inf, 1.0, 0.0, -16.0,  1.0 / 3.0};
+    Random random(99);
+    for (int i = 0; i < 20000; ++i) {
+        x.push_back(i % 2 ? random.uniform_open_zero()
+                          : random.uniform(0.0, 1.0) * std::pow(10.0, random.uniform(-30, 30)));
+        base.push_back(random.uniform(0.0, 2.0));
+        power.push_back(i % 3 == 0 ? -(random.uniform(0.0, 30.0) + 1.0)
+                                   : random.uniform(-5.0, 5.0));
+    }
+    std::vector<double> logs(x.size()), powers(base.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+        logs[i] = vm::log(x[i]);
+    for (std::size_t i = 0; i < base.size(); ++i)
+        powers[i] = vm::pow(base[i], power[i]);
+    for (vm::Width w : vm::available_widths()) {
+        for (std::size_t count : {x.size(), std::size_t(0), std::size_t(1), std::size_t(2),
+                                  std::size_t(5), std::size_t(7), std::size_t(11)}) {
+            INFO("width " << vm::name(w) << ", count " << count);
+            std::vector<double> out(count + 1, -7.0), out_pow(count + 1, -7.0);
+            vm::log(w, std::span(x.data(), count), std::span(out.data(), count));
+            vm::pow(w, std::span(base.data(), count), std::span(power.data(), count),
+                    std::span(out_pow.data(), count));
+            for (std::size_t i = 0; i < count; ++i) {
+                REQUIRE(same_bits(out[i], logs[i]));
+                REQUIRE(same_bits(out_pow[i], powers[i]));
+            }
+            CHECK(out[count] == -7.0);  // one past the end is not written
+            CHECK(out_pow[count] == -7.0);
+        }
+    }
+    std::vector<double> out(x.size()), out_pow(base.size());
+    vm::log(x, out);
+    vm::pow(base, power, out_pow);
+    std::int64_t worst = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        INFO("log(" << x[i] << "), pow(" << base[i] << ", " << power[i] << ")");
+        REQUIRE(same_bits(out[i], logs[i]));
+        REQUIRE(same_bits(out_pow[i], powers[i]));
+        if (i < 12) {  // infinities, NaNs, signed zeros as IEEE 754 and glibc have them
+            if (i < 11) REQUIRE(same_bits(out[i], std::log(x[i])));
+            REQUIRE(same_bits(out_pow[i], std::pow(base[i], power[i])));
+        } else if (std::isfinite(out_pow[i]) && out_pow[i] != 0.0) {
+            worst = std::max({worst, ulps(out[i], std::log(x[i])),
+                              ulps(out_pow[i], std::pow(base[i], power[i]))});
+        }
+    }
+    CHECK(worst <= 2);
+    std::vector<double> shorter(3);
+    CHECK_THROWS_WITH(vm::log(x, shorter), Catch::Contains("log: arrays of different sizes"));
+    CHECK_THROWS_WITH(vm::pow(base, shorter, out_pow),
+                      Catch::Contains("pow: arrays of different sizes"));
+}

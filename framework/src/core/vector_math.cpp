@@ -19,6 +19,10 @@ void sincos_avx(const double* angles, double* sines, double* cosines, std::size_
 void sincos_avx512(const double* angles, double* sines, double* cosines, std::size_t count);
 void atan2_avx(const double* y, const double* x, double* out, std::size_t count);
 void atan2_avx512(const double* y, const double* x, double* out, std::size_t count);
+void log_avx(const double* x, double* out, std::size_t count);
+void log_avx512(const double* x, double* out, std::size_t count);
+void pow_avx(const double* x, const double* y, double* out, std::size_t count);
+void pow_avx512(const double* x, const double* y, double* out, std::size_t count);
 }  // namespace detail
 #endif
 
@@ -27,6 +31,8 @@ namespace {
 struct Kernels {
     void (*sincos)(const double*, double*, double*, std::size_t);
     void (*atan2)(const double*, const double*, double*, std::size_t);
+    void (*log)(const double*, double*, std::size_t);
+    void (*pow)(const double*, const double*, double*, std::size_t);
 };
 
 void sincos_scalar(const double* angles, double* sines, double* cosines, std::size_t count) {
@@ -42,6 +48,16 @@ void atan2_scalar(const double* y, const double* x, double* out, std::size_t cou
         out[i] = Sleef_cinz_atan2d1_u10purec(y[i], x[i]);
 }
 
+void log_scalar(const double* x, double* out, std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i)
+        out[i] = Sleef_cinz_logd1_u10purec(x[i]);
+}
+
+void pow_scalar(const double* x, const double* y, double* out, std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i)
+        out[i] = Sleef_cinz_powd1_u10purec(x[i], y[i]);
+}
+
 #if STARLING_X86_VECTOR_MATH
 // SSE2 is part of x86-64 itself: no flags needed.
 void sincos_sse2(const double* angles, double* sines, double* cosines, std::size_t count) {
@@ -55,6 +71,18 @@ void sincos_sse2(const double* angles, double* sines, double* cosines, std::size
 void atan2_sse2(const double* y, const double* x, double* out, std::size_t count) {
     detail::in_lanes_binary<2>(y, x, out, count, [](const double* a, const double* b, double* c) {
         _mm_storeu_pd(c, Sleef_cinz_atan2d2_u10sse2(_mm_loadu_pd(a), _mm_loadu_pd(b)));
+    });
+}
+
+void log_sse2(const double* x, double* out, std::size_t count) {
+    detail::in_lanes_unary<2>(x, out, count, [](const double* a, double* b) {
+        _mm_storeu_pd(b, Sleef_cinz_logd2_u10sse2(_mm_loadu_pd(a)));
+    });
+}
+
+void pow_sse2(const double* x, const double* y, double* out, std::size_t count) {
+    detail::in_lanes_binary<2>(x, y, out, count, [](const double* a, const double* b, double* c) {
+        _mm_storeu_pd(c, Sleef_cinz_powd2_u10sse2(_mm_loadu_pd(a), _mm_loadu_pd(b)));
     });
 }
 #endif
@@ -82,11 +110,12 @@ Kernels kernels(Width width) {
     switch (width) {
 #if STARLING_X86_VECTOR_MATH
         case Width::sse2:
-            return {sincos_sse2, atan2_sse2};
+            return {sincos_sse2, atan2_sse2, log_sse2, pow_sse2};
         case Width::avx:
-            return {detail::sincos_avx, detail::atan2_avx};
+            return {detail::sincos_avx, detail::atan2_avx, detail::log_avx, detail::pow_avx};
         case Width::avx512:
-            return {detail::sincos_avx512, detail::atan2_avx512};
+            return {detail::sincos_avx512, detail::atan2_avx512, detail::log_avx512,
+                    detail::pow_avx512};
 #else
         case Width::sse2:
         case Width::avx:
@@ -96,7 +125,7 @@ Kernels kernels(Width width) {
         case Width::scalar:
             break;
     }
-    return {sincos_scalar, atan2_scalar};
+    return {sincos_scalar, atan2_scalar, log_scalar, pow_scalar};
 }
 
 Width widest() {
@@ -169,6 +198,26 @@ void atan2(Width width, std::span<const double> y, std::span<const double> x,
            std::span<double> angles) {
     check_sizes("atan2", y.size(), x.size(), angles.size(), angles.size());
     checked_kernels(width).atan2(y.data(), x.data(), angles.data(), y.size());
+}
+
+void log(std::span<const double> x, std::span<double> out) {
+    check_sizes("log", x.size(), x.size(), out.size(), out.size());
+    selected_kernels().log(x.data(), out.data(), x.size());
+}
+
+void log(Width width, std::span<const double> x, std::span<double> out) {
+    check_sizes("log", x.size(), x.size(), out.size(), out.size());
+    checked_kernels(width).log(x.data(), out.data(), x.size());
+}
+
+void pow(std::span<const double> x, std::span<const double> y, std::span<double> out) {
+    check_sizes("pow", x.size(), y.size(), out.size(), out.size());
+    selected_kernels().pow(x.data(), y.data(), out.data(), x.size());
+}
+
+void pow(Width width, std::span<const double> x, std::span<const double> y, std::span<double> out) {
+    check_sizes("pow", x.size(), y.size(), out.size(), out.size());
+    checked_kernels(width).pow(x.data(), y.data(), out.data(), x.size());
 }
 
 double atan2(double y, double x) {

@@ -22,4 +22,16 @@ void atan2_avx(const double* y, const double* x, double* out, std::size_t count)
     });
 }
 
+void log_avx(const double* x, double* out, std::size_t count) {
+    in_lanes_unary<4>(x, out, count, [](const double* a, double* b) {
+        _mm256_storeu_pd(b, Sleef_cinz_logd4_u10avx(_mm256_loadu_pd(a)));
+    });
+}
+
+void pow_avx(const double* x, const double* y, double* out, std::size_t count) {
+    in_lanes_binary<4>(x, y, out, count, [](const double* a, const double* b, double* c) {
+        _mm256_storeu_pd(c, Sleef_cinz_powd4_u10avx(_mm256_loadu_pd(a), _mm256_loadu_pd(b)));
+    });
+}
+
 }  // namespace starling::vector_math::detail

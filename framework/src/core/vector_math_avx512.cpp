@@ -22,4 +22,17 @@ void atan2_avx512(const double* y, const double* x, double* out, std::size_t cou
     });
 }
 
+void log_avx512(const double* x, double* out, std::size_t count) {
+    in_lanes_unary<8>(x, out, count, [](const double* a, double* b) {
+        _mm512_storeu_pd(b, Sleef_cinz_logd8_u10avx512fnofma(_mm512_loadu_pd(a)));
+    });
+}
+
+void pow_avx512(const double* x, const double* y, double* out, std::size_t count) {
+    in_lanes_binary<8>(x, y, out, count, [](const double* a, const double* b, double* c) {
+        _mm512_storeu_pd(c,
+                         Sleef_cinz_powd8_u10avx512fnofma(_mm512_loadu_pd(a), _mm512_loadu_pd(b)));
+    });
+}
+
 }  // namespace starling::vector_math::detail

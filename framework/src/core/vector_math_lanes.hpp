@@ -26,7 +26,23 @@ inline void in_lanes(const double* in, double* out1, double* out2, std::size_t c
     }
 }
 
-// Two inputs, one output (atan2). The padding is 1: atan2(1, 1) raises no exception.
+// One input, one output (log). The padding is 1: log(1) raises no exception.
+template <std::size_t Lanes, class OneVector>
+inline void in_lanes_unary(const double* in, double* out, std::size_t count, OneVector one_vector) {
+    std::size_t i = 0;
+    for (; i + Lanes <= count; i += Lanes)
+        one_vector(in + i, out + i);
+    if (i == count) return;
+    double a[Lanes], b[Lanes];
+    for (std::size_t j = 0; j < Lanes; ++j)
+        a[j] = i + j < count ? in[i + j] : 1.0;
+    one_vector(a, b);
+    for (std::size_t j = 0; i + j < count; ++j)
+        out[i + j] = b[j];
+}
+
+// Two inputs, one output (atan2, pow). The padding is 1: atan2(1, 1) and pow(1, 1) raise no
+// exception.
 template <std::size_t Lanes, class OneVector>
 inline void in_lanes_binary(const double* in1, const double* in2, double* out, std::size_t count,
                             OneVector one_vector) {

@@ -26,10 +26,14 @@ namespace starling::vector_math {
 void sincos(std::span<const double> angles, std::span<double> sines, std::span<double> cosines);
 // angles[i] = atan2(y[i], x[i]), in radians. The three spans have the same size.
 void atan2(std::span<const double> y, std::span<const double> x, std::span<double> angles);
-// One value at a time: SLEEF's portable functions (the arrays' atan2 gives the same bits as this
-// one), within 1 ulp, the same bits on every processor. Everything whose result feeds a run (the
-// random draws, the optimizers' updates, the constraint rules, the encodings) uses these rather
-// than <cmath>'s, whose glibc variants differ between processors with and without FMA.
+// out[i] = log(x[i]), the natural logarithm. The two spans have the same size.
+void log(std::span<const double> x, std::span<double> out);
+// out[i] = pow(x[i], y[i]). The three spans have the same size.
+void pow(std::span<const double> x, std::span<const double> y, std::span<double> out);
+// One value at a time: SLEEF's portable functions (the arrays' atan2, log and pow give the same
+// bits as these), within 1 ulp, the same bits on every processor. Everything whose result feeds a
+// run (the random draws, the optimizers' updates, the constraint rules, the encodings) uses these
+// rather than <cmath>'s, whose glibc variants differ between processors with and without FMA.
 double atan2(double y, double x);
 double asin(double x);
 double sin(double x);
@@ -40,7 +44,8 @@ double log(double x);
 double log1p(double x);
 double pow(double x, double y);
 
-// The vector widths this build can use, and the one sincos() uses; for tests and `starling
+// The vector widths this build can use, and the one the array functions use; for tests and
+// `starling
 // --version`. Every width gives the same bits (tests/framework/vector_math_test.cpp).
 enum class Width { scalar = 1, sse2 = 2, avx = 4, avx512 = 8 };
 std::vector<Width> available_widths();  // the ones this processor runs, narrowest first
@@ -51,5 +56,7 @@ void sincos(Width width, std::span<const double> angles, std::span<double> sines
             std::span<double> cosines);
 void atan2(Width width, std::span<const double> y, std::span<const double> x,
            std::span<double> angles);
+void log(Width width, std::span<const double> x, std::span<double> out);
+void pow(Width width, std::span<const double> x, std::span<const double> y, std::span<double> out);
 
 }  // namespace starling::vector_math

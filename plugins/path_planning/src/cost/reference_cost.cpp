@@ -1,6 +1,7 @@
 #include "starling/path_planning/cost/reference_cost.hpp"
 
 #include "starling/core/error.hpp"
+#include "starling/core/vector_math.hpp"
 #include "starling/path_planning/cost/angles.hpp"
 
 #include <algorithm>
@@ -18,13 +19,14 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr double too_close_to_call = 1e-10;
 
 // Is the angle between two plane vectors, given as |cross| >= 0 and dot, above 45 degrees?
-// Exactly when |cross| > dot; when the two are too close to call, `exact` decides (the public
-// code's own arithmetic).
-template <class Exact>
-inline bool above_45_degrees(double cross, double dot, Exact exact) {
+// Exactly when |cross| > dot; when the two are too close to call, the angles must be computed as
+// the public code does, and decide.
+enum class Verdict { below, above, close_call };
+inline Verdict above_45_degrees(double cross, double dot) {
     const double gap = cross - dot;
-    if (std::abs(gap) > too_close_to_call * (cross + std::abs(dot))) return gap > 0.0;
-    return exact() > 45.0;
+    if (std::abs(gap) > too_close_to_call * (cross + std::abs(dot)))
+        return gap > 0.0 ? Verdict::above : Verdict::below;
+    return Verdict::close_call;
 }
 
 // DistP2S.m: distance from point (cx, cy) to the segment a-b, in the public code's arithmetic.
@@ -71,6 +73,12 @@ ReferenceCost::ReferenceCost(std::shared_ptr<const PathModel> model)
     ground_index_.resize(n - 2);
     previous_nonzero_.resize(n - 1);
     next_nonzero_.resize(n - 1);
+    turn_.resize(n);
+    climb_.resize(n);
+    for (auto* v : {&turn_y_, &turn_x_, &turn_angle_})
+        v->resize(n);
+    for (auto* v : {&climb_y_, &climb_x_, &climb_angle_})
+        v->resize(2 * n);
     scratch_.terms.resize(4);
 }
 
@@ -133,8 +141,10 @@ double ReferenceCost::smoothness_cost() const {
         if (dx[s] != 0.0 || dy[s] != 0.0) last = int(s);
         next_nonzero_[s] = last;
     }
-    // The public code's thresholds are 45 degrees for both (reference_cost_settings()).
-    double cost = 0.0;
+    // The public code's thresholds are 45 degrees for both (reference_cost_settings()). First
+    // the angles that count (or may count) and their arc tangents' arguments, then the arc
+    // tangents in two calls, then the sum in the public code's order.
+    std::size_t turns = 0, climbs = 0;
     for (std::size_t v = 1; v + 1 < points; ++v) {
         const int s1 = previous_nonzero_[v - 1];
         const int s2 = next_nonzero_[v];
@@ -148,8 +158,15 @@ double ReferenceCost::smoothness_cost() const {
         // Turning angle atan2d(|seg1 x seg2|, seg1 . seg2), 0 when either is the zero vector.
         const double cross = std::abs(ax * by - ay * bx);
         const double dot = ax * bx + ay * by;
-        if (above_45_degrees(cross, dot, [&] { return atan2d(cross, dot); }))
-            cost += atan2d(cross, dot);
+        const Verdict turn = above_45_degrees(cross, dot);
+        turn_[v] = turn == Verdict::below   ? Angle::ignored
+                   : turn == Verdict::above ? Angle::counted
+                                            : Angle::close_call;
+        if (turn != Verdict::below) {
+            turn_y_[turns] = cross;
+            turn_x_[turns] = dot;
+            ++turns;
+        }
 
         // Climb angles: vertical differences of the actual points over the (possibly
         // substituted) horizontal lengths. Their difference exceeds 45 degrees exactly when the
@@ -158,9 +175,36 @@ double ReferenceCost::smoothness_cost() const {
         const double rise2 = z[v + 1] - z[v];
         const double u = (al == 0.0 && rise1 == 0.0) ? 1.0 : al;
         const double w = (bl == 0.0 && rise2 == 0.0) ? 1.0 : bl;
-        auto climb_change = [&] { return std::abs(atan2d(rise2, bl) - atan2d(rise1, al)); };
-        if (above_45_degrees(std::abs(u * rise2 - rise1 * w), u * w + rise1 * rise2, climb_change))
-            cost += climb_change();
+        const Verdict climb =
+            above_45_degrees(std::abs(u * rise2 - rise1 * w), u * w + rise1 * rise2);
+        climb_[v] = climb == Verdict::below   ? Angle::ignored
+                    : climb == Verdict::above ? Angle::counted
+                                              : Angle::close_call;
+        if (climb != Verdict::below) {
+            climb_y_[climbs] = rise2;
+            climb_x_[climbs] = bl;
+            climb_y_[climbs + 1] = rise1;
+            climb_x_[climbs + 1] = al;
+            climbs += 2;
+        }
+    }
+    vector_math::atan2(std::span(turn_y_.data(), turns), std::span(turn_x_.data(), turns),
+                       std::span(turn_angle_.data(), turns));
+    vector_math::atan2(std::span(climb_y_.data(), climbs), std::span(climb_x_.data(), climbs),
+                       std::span(climb_angle_.data(), climbs));
+    double cost = 0.0;
+    std::size_t t = 0, c = 0;
+    for (std::size_t v = 1; v + 1 < points; ++v) {
+        if (turn_[v] != Angle::ignored) {
+            const double turning = degrees_per_radian * turn_angle_[t++];
+            if (turn_[v] == Angle::counted || turning > 45.0) cost += turning;
+        }
+        if (climb_[v] != Angle::ignored) {
+            const double change = std::abs(degrees_per_radian * climb_angle_[c] -
+                                           degrees_per_radian * climb_angle_[c + 1]);
+            c += 2;
+            if (climb_[v] == Angle::counted || change > 45.0) cost += change;
+        }
     }
     return cost;
 }

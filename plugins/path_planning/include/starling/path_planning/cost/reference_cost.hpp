@@ -76,6 +76,12 @@ class ReferenceCost final : public CostModel {
     detail::ThreatGrid grid_;                        // empty with few threats
     // Per segment: the nearest segment with a horizontal extent at or before / at or after it.
     mutable std::vector<int> previous_nonzero_, next_nonzero_;
+    // The smoothness term's arc tangents, gathered to be taken in two calls on the vector
+    // units: per interior point, whether its turn and its climb count (Angle), and the
+    // arguments and results (one for a turn, two for a climb).
+    enum class Angle : unsigned char { ignored, counted, close_call };
+    mutable std::vector<Angle> turn_, climb_;
+    mutable std::vector<double> turn_y_, turn_x_, turn_angle_, climb_y_, climb_x_, climb_angle_;
     mutable CostBreakdown scratch_;  // evaluate_constrained's
 };
 
