@@ -171,13 +171,10 @@ class ThreatGrid {
 // The (threat, segment) pairs of a path, threats outer and segments inner, until visit
 // returns true: every pair when `grid` is empty (few threats), else only those the grid finds
 // near each other (by the segments' bounding boxes), in the same order, so that both give the
-// same sums bit for bit. near(t, s) is the caller's own rejection test (visit must apply it
-// too): without a grid, and with at most 64 segments, each threat's near segments are found
-// first as a bit mask, without a branch per pair (most pairs are far apart, and a branch per
-// pair was mispredicted often enough to be most of the threat cost), then visited in order.
-template <class Near, class Visit>
+// same sums bit for bit.
+template <class Visit>
 void for_each_near_pair(const ThreatGrid& grid, std::size_t threats, const PathGeometry& path,
-                        Near near, Visit visit) {
+                        Visit visit) {
     const std::size_t segments = path.segments();
     if (!grid.empty())
         return grid.for_each_pair(
@@ -189,16 +186,6 @@ void for_each_near_pair(const ThreatGrid& grid, std::size_t threats, const PathG
                 y1 = path.box[s].y_max;
             },
             visit);
-    if (segments <= 64) {
-        for (std::size_t t = 0; t < threats; ++t) {
-            std::uint64_t mask = 0;
-            for (std::size_t s = 0; s < segments; ++s)
-                mask |= std::uint64_t(near(t, s)) << s;
-            for (; mask; mask &= mask - 1)
-                if (visit(t, std::size_t(__builtin_ctzll(mask)))) return;
-        }
-        return;
-    }
     for (std::size_t t = 0; t < threats; ++t)
         for (std::size_t s = 0; s < segments; ++s)
             if (visit(t, s)) return;
