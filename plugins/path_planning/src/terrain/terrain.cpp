@@ -51,6 +51,7 @@ void Terrain::build_block_maxima(const std::vector<float>& heights) {
     for (std::size_t level = 0; level < block_levels; ++level) {
         BlockLevel& b = blocks_[level];
         b.pixels = block_pixels(level);
+        b.shift = block_shift(level);
         b.columns = (columns_ - 2) / b.pixels + 1;  // blocks of the cells' lower-left pixels
         b.rows = (rows_ - 2) / b.pixels + 1;
         row_maxima.assign(rows_ * b.columns, -std::numeric_limits<float>::infinity());

@@ -65,8 +65,22 @@ bool AltitudeTerm::segment_clears_ground(const PathGeometry& path, std::size_t s
     // touches needs no sampling: the answer is the same as sampling it, only sooner.
     const double samples = std::ceil(path.horizontal[s] / sample_step_);
     if (samples < 2.0) return true;
-    return samples_clear_ground(path, s, Terrain::block_levels - 1, 1, std::size_t(samples) - 1,
-                                samples);
+    // Most segments fly clearly above everything under them: one test of the whole segment
+    // against the coarsest blocks its samples touch settles them (any run of samples may be
+    // tested that way: it lies in the bounding box of its ends). The others are tested in runs.
+    const auto last = std::size_t(samples) - 1;
+    const std::size_t top = Terrain::block_levels - 1;
+    if (last > Terrain::block_pixels(top)) {
+        const double t0 = 1.0 / samples, t1 = double(last) / samples;
+        const double az = path.z[s], dz = path.z[s + 1] - az;
+        const double lowest = std::min(az + t0 * dz, az + t1 * dz);
+        const double ax = path.x[s], ay = path.y[s];
+        const float highest =
+            terrain_->block_maximum(top, ax + t0 * path.dx[s], ay + t0 * path.dy[s],
+                                    ax + t1 * path.dx[s], ay + t1 * path.dy[s]);
+        if (lowest - clearance_ >= double(highest) + 1e-6) return true;
+    }
+    return samples_clear_ground(path, s, top, 1, last, samples);
 }
 
 double AltitudeTerm::ground_shortfall(const PathGeometry& path, std::size_t s) const {

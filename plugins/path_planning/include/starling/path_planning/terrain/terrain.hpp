@@ -66,7 +66,10 @@ class Terrain {
     // holds the highest pixel of [b k, b k + b] in each direction, so a bilinear height anywhere
     // in it is at most that value.
     static constexpr std::size_t block_levels = 2;
-    static constexpr std::size_t block_pixels(std::size_t level) { return level == 0 ? 8 : 64; }
+    static constexpr unsigned block_shift(std::size_t level) { return level == 0 ? 3 : 6; }
+    static constexpr std::size_t block_pixels(std::size_t level) {
+        return std::size_t(1) << block_shift(level);
+    }
     // The maximum of one block (0-based block column and row) at a level.
     float block(std::size_t level, std::size_t block_column, std::size_t block_row) const {
         const BlockLevel& b = blocks_[level];
@@ -152,6 +155,7 @@ class Terrain {
     bool metric_;
     struct BlockLevel {
         std::size_t pixels = 8;
+        unsigned shift = 3;  // pixels = 2^shift: the clearance check finds blocks by shifting
         std::size_t columns = 0;
         std::size_t rows = 0;
         std::vector<float> maxima;
@@ -161,8 +165,10 @@ class Terrain {
         double fy = double(rows_ - 1) - y * inverse_spacing_y_;
         fx = fx < 0.0 ? 0.0 : (fx > last_column_ ? last_column_ : fx);
         fy = fy < 0.0 ? 0.0 : (fy > last_row_ ? last_row_ : fy);
-        return {std::min(std::size_t(fx) / b.pixels, b.columns - 1),
-                std::min(std::size_t(fy) / b.pixels, b.rows - 1)};
+        // A shift, not a division by b.pixels: this runs twice per end of every run of samples
+        // of every segment, and a 64-bit division was most of the safe mode's clearance check.
+        return {std::min(std::size_t(fx) >> b.shift, b.columns - 1),
+                std::min(std::size_t(fy) >> b.shift, b.rows - 1)};
     }
     void build_block_maxima(const std::vector<float>& heights);
 
