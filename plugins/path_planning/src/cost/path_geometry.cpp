@@ -13,7 +13,8 @@ PathGeometry::PathGeometry(std::size_t points)
       dx(points - 1),
       dy(points - 1),
       horizontal(points - 1),
-      box(points - 1) {}
+      box(points - 1),
+      group_box((points - 1 + segments_per_group - 1) / segments_per_group) {}
 
 void PathGeometry::load_plane(const std::array<double, 3>& start, std::span<const double> waypoints,
                               const std::array<double, 3>& goal) {
@@ -36,6 +37,18 @@ void PathGeometry::load_plane(const std::array<double, 3>& start, std::span<cons
         horizontal[s] = std::sqrt(sx * sx + sy * sy);
         box[s] = {std::min(x[s], x[s + 1]), std::max(x[s], x[s + 1]), std::min(y[s], y[s + 1]),
                   std::max(y[s], y[s + 1])};
+    }
+    for (std::size_t g = 0; g < group_box.size(); ++g) {
+        const std::size_t first = g * segments_per_group;
+        const std::size_t end = std::min(first + segments_per_group, last);
+        SegmentBox b = box[first];
+        for (std::size_t s = first + 1; s < end; ++s) {
+            b.x_min = std::min(b.x_min, box[s].x_min);
+            b.x_max = std::max(b.x_max, box[s].x_max);
+            b.y_min = std::min(b.y_min, box[s].y_min);
+            b.y_max = std::max(b.y_max, box[s].y_max);
+        }
+        group_box[g] = b;
     }
 }
 

@@ -99,13 +99,15 @@ ReferenceCost::ThreatTally ReferenceCost::threat_cost(bool stop_at_collision) co
     // MyCost.m's order: threats outside, segments inside.
     ThreatTally tally;
     // One threat and one segment; true when the evaluation may stop (a collision).
-    auto pair = [&](const ThreatBand& t, std::size_t s) {
-        // The distance to the segment is at least the distance to its bounding box: a threat
-        // clearly farther than the outer band costs nothing.
-        const SegmentBox& b = path_.box[s];
+    // The distance to the segment is at least the distance to its bounding box: a threat
+    // clearly farther than the outer band costs nothing.
+    auto far = [](const ThreatBand& t, const SegmentBox& b) {
         const double gap = std::max(std::max(b.x_min - t.x, t.x - b.x_max),
                                     std::max(b.y_min - t.y, t.y - b.y_max));
-        if (gap > t.reach) return false;
+        return gap > t.reach;
+    };
+    auto pair = [&](const ThreatBand& t, std::size_t s) {
+        if (far(t, path_.box[s])) return false;
         const double d = distance_to_segment(t.x, t.y, path_.x[s], path_.y[s], path_.x[s + 1],
                                              path_.y[s + 1], path_.horizontal[s]);
         if (d > t.outer) return false;
@@ -117,8 +119,10 @@ ReferenceCost::ThreatTally ReferenceCost::threat_cost(bool stop_at_collision) co
         tally.band += t.outer - d;
         return false;
     };
-    detail::for_each_near_pair(grid_, threats_.size(), path_,
-                               [&](std::size_t t, std::size_t s) { return pair(threats_[t], s); });
+    detail::for_each_near_pair(
+        grid_, threats_.size(), path_,
+        [&](std::size_t t, const SegmentBox& b) { return far(threats_[t], b); },
+        [&](std::size_t t, std::size_t s) { return pair(threats_[t], s); });
     return tally;
 }
 

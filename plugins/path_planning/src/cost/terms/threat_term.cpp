@@ -82,11 +82,13 @@ TermValue ThreatTerm::evaluate(const PathGeometry& path, bool stop_early, double
     std::size_t collisions = 0;
     double depth = 0.0;  // summed (R + D) - d over the colliding pairs
     // One threat and one segment; true when the evaluation may stop (a collision).
-    auto pair = [&](const Zone& t, std::size_t s) {
-        const SegmentBox& box = path.box[s];
+    auto far = [](const Zone& t, const SegmentBox& box) {
         const double gap = std::max(std::max(box.x_min - t.x, t.x - box.x_max),
                                     std::max(box.y_min - t.y, t.y - box.y_max));
-        if (gap > t.outer * (1.0 + 1e-12)) return false;
+        return gap > t.outer * (1.0 + 1e-12);
+    };
+    auto pair = [&](const Zone& t, std::size_t s) {
+        if (far(t, path.box[s])) return false;
         const double ax = path.x[s], ay = path.y[s], bx = path.x[s + 1], by = path.y[s + 1];
         double d;
         if (std::max(path.z[s], path.z[s + 1]) <= t.top) {
@@ -104,8 +106,10 @@ TermValue ThreatTerm::evaluate(const PathGeometry& path, bool stop_early, double
         band += t.outer - d;
         return false;
     };
-    detail::for_each_near_pair(grid_, zones_.size(), path,
-                               [&](std::size_t t, std::size_t s) { return pair(zones_[t], s); });
+    detail::for_each_near_pair(
+        grid_, zones_.size(), path,
+        [&](std::size_t t, const SegmentBox& b) { return far(zones_[t], b); },
+        [&](std::size_t t, std::size_t s) { return pair(zones_[t], s); });
     violation += depth;
     if (collisions == 0) return {band, band};
     // Each collision counts the band's edge value (R + D + S) - (R + D) = S.

@@ -23,12 +23,18 @@ struct PathGeometry {
     // length and the bounding box of its plane projection.
     std::vector<double> dx, dy, horizontal;
     std::vector<SegmentBox> box;
+    // The bounding box of each group of segments_per_group consecutive segments (the last group
+    // may be shorter): a threat farther than its reach from a group's box is farther from each
+    // of its segments, so the threat costs test groups before segments.
+    static constexpr std::size_t segments_per_group = 4;
+    std::vector<SegmentBox> group_box;
 
     PathGeometry() = default;
     explicit PathGeometry(std::size_t points);
 
     std::size_t points() const { return x.size(); }
     std::size_t segments() const { return dx.size(); }
+    std::size_t groups() const { return group_box.size(); }
 
     // Fills the plane part (x, y, agl, segments, boxes) from start, the interleaved decision
     // vector [x1, y1, h1, x2, ...] and goal (each end as x, y, height above ground). z is left to

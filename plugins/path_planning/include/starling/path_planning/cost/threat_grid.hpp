@@ -171,10 +171,12 @@ class ThreatGrid {
 // The (threat, segment) pairs of a path, threats outer and segments inner, until visit
 // returns true: every pair when `grid` is empty (few threats), else only those the grid finds
 // near each other (by the segments' bounding boxes), in the same order, so that both give the
-// same sums bit for bit.
-template <class Visit>
+// same sums bit for bit. Without a grid, far(t, box) is the caller's own rejection test on a
+// bounding box (visit applies it to each segment too): a group of segments whose common box is
+// far from a threat is skipped whole, exactly, since each segment's box lies inside it.
+template <class Far, class Visit>
 void for_each_near_pair(const ThreatGrid& grid, std::size_t threats, const PathGeometry& path,
-                        Visit visit) {
+                        Far far, Visit visit) {
     const std::size_t segments = path.segments();
     if (!grid.empty())
         return grid.for_each_pair(
@@ -186,9 +188,14 @@ void for_each_near_pair(const ThreatGrid& grid, std::size_t threats, const PathG
                 y1 = path.box[s].y_max;
             },
             visit);
+    constexpr std::size_t group = PathGeometry::segments_per_group;
     for (std::size_t t = 0; t < threats; ++t)
-        for (std::size_t s = 0; s < segments; ++s)
-            if (visit(t, s)) return;
+        for (std::size_t g = 0; g < path.groups(); ++g) {
+            if (far(t, path.group_box[g])) continue;
+            const std::size_t end = std::min(segments, (g + 1) * group);
+            for (std::size_t s = g * group; s < end; ++s)
+                if (visit(t, s)) return;
+        }
 }
 
 }  // namespace starling::path_planning::detail
