@@ -4,6 +4,7 @@
 #include "path_planning_support.hpp"
 
 #include "starling/core/random.hpp"
+#include "starling/core/vector_math.hpp"
 #include "starling/path_planning/cost/paper_terms.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
 
@@ -151,6 +152,44 @@ TEST_CASE("smoothness adds turning angles and changes of climb angle, in degrees
     CHECK(cost_of(m, {500.0, 500.0, 200.0}).terms[3] == Approx(2 * climb));
     m->climb_weight = 0.5;
     CHECK(cost_of(m, {500.0, 500.0, 200.0}).terms[3] == Approx(climb));
+}
+
+TEST_CASE("the smoothness threshold test agrees with the arc tangent wherever it decides",
+          "[path_planning][safe]") {
+    using Angle = SmoothnessTerm::Angle;
+    constexpr double degrees = 180.0 / 3.14159265358979323846;
+    Random random(45);
+    for (const double threshold : {45.0, 30.0, 90.0, 135.0, 1.0, 179.0}) {
+        INFO("threshold " << threshold);
+        const double c = std::cos(threshold / degrees), s = std::sin(threshold / degrees);
+        std::size_t decided = 0, close_calls = 0;
+        for (int trial = 0; trial < 20000; ++trial) {
+            // Random angles, and angles within 1e-15 .. 1e-6 radians of the threshold; lengths
+            // from 1e-6 to 1e6.
+            const double near = std::pow(10.0, random.uniform(-15.0, -6.0));
+            const double phi = trial % 2 ? random.uniform(0.0, 3.14159265358979323846)
+                                         : threshold / degrees + (trial % 4 ? near : -near);
+            const double theta = random.uniform(-3.0, 3.0);
+            const double la = std::pow(10.0, random.uniform(-6.0, 6.0));
+            const double lb = std::pow(10.0, random.uniform(-6.0, 6.0));
+            const double ax = la * std::cos(theta), ay = la * std::sin(theta);
+            const double bx = lb * std::cos(theta + phi), by = lb * std::sin(theta + phi);
+            const double cross = std::abs(ax * by - ay * bx), dot = ax * bx + ay * by;
+            const bool exact = degrees * vector_math::atan2(cross, dot) > threshold;
+            const Angle verdict = SmoothnessTerm::compare(cross, dot, c, s);
+            if (verdict == Angle::close_call) {
+                ++close_calls;
+                continue;
+            }
+            ++decided;
+            REQUIRE((verdict == Angle::above) == exact);
+        }
+        CHECK(decided > 10000);  // every random angle, and the near ones farther than 1e-10
+        CHECK(close_calls > 1000);
+    }
+    // Outside (0, 180) degrees the term passes c = s = 0: every angle goes to the arc tangent.
+    CHECK(SmoothnessTerm::compare(1.0, 0.0, 0.0, 0.0) == Angle::close_call);
+    CHECK(SmoothnessTerm::compare(std::nan(""), 1.0, 0.7, 0.7) == Angle::close_call);
 }
 
 TEST_CASE("the cylinder clearance is the distance to the solid cylinder", "[path_planning][safe]") {
