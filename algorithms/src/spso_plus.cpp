@@ -29,6 +29,17 @@ bool improved_enough(const Fitness& now, const Fitness& reference, double tolera
     return reference.value - now.value > tolerance * std::max(1.0, std::abs(reference.value));
 }
 
+// The shortest signed way from one angle to another on a circle of circumference `period`.
+double around(double delta, double period) {
+    return delta - period * std::round(delta / period);
+}
+
+// x brought back into [lower, lower + period] by whole periods (clamped too: rounding in the
+// subtraction can land a last bit outside).
+double wrapped(double x, double lower, double period) {
+    return std::clamp(x - period * std::floor((x - lower) / period), lower, lower + period);
+}
+
 }  // namespace
 
 std::vector<ParameterSpec> SpsoPlus::parameters() {
@@ -204,6 +215,10 @@ class Swarm {
     const Bounds& box_;
     Random& rng_;
     const Vector range_, vmax_;
+    // The coordinates the encoding declares periodic (one turn of an angle: the period is the
+    // range): they wrap round instead of being mirrored at the box's edges, and a particle is
+    // pulled towards a best the short way round.
+    std::vector<char> periodic_;
     Matrix X_, V_;
     std::vector<Fitness> f_;
     Matrix P_;  // personal bests
@@ -250,6 +265,7 @@ Swarm::Swarm(Run& run, const SpsoPlus::Settings& settings, SpsoPlus::Report& rep
       rng_(run.random()),
       range_(box_.upper - box_.lower),
       vmax_(settings.velocity_fraction * range_),
+      periodic_(std::size_t(D_), 0),
       X_(D_, M_),
       V_(Matrix::Zero(D_, M_)),
       f_(std::size_t(M_), Run::worst()),
@@ -275,6 +291,8 @@ Swarm::Swarm(Run& run, const SpsoPlus::Settings& settings, SpsoPlus::Report& rep
         swarm_of_[std::size_t(i)] = i % K_;
         ++members_[std::size_t(i % K_)];
     }
+    for (const std::size_t d : run.encoding().periodic_coordinates())
+        if (d < periodic_.size()) periodic_[d] = 1;
 }
 
 void Swarm::initialize() {
@@ -375,6 +393,15 @@ void Swarm::move(Eigen::Index i) {
         const double r2 = rng_.uniform();
         const double social =
             global_topology ? (merged_ ? global_[d] : S_(d, swarm_of_[std::size_t(i)])) : P_(d, n);
+        if (periodic_[std::size_t(d)]) {
+            const double period = range_[d];
+            double v = w_ * V_(d, i) + c1_ * r1 * around(P_(d, i) - X_(d, i), period) +
+                       c2_ * r2 * around(social - X_(d, i), period);
+            v = std::clamp(v, -vmax_[d], vmax_[d]);
+            V_(d, i) = v;
+            X_(d, i) = wrapped(X_(d, i) + v, box_.lower[d], period);
+            continue;
+        }
         double v =
             w_ * V_(d, i) + c1_ * r1 * (P_(d, i) - X_(d, i)) + c2_ * r2 * (social - X_(d, i));
         v = std::clamp(v, -vmax_[d], vmax_[d]);
@@ -418,9 +445,11 @@ void Swarm::local_search() {
     const double up = vector_math::exp(1.0 / 3.0), down = vector_math::exp(-1.0 / 12.0);
     for (std::size_t k = 0; k < settings_.local_search_evaluations; ++k) {
         if (run_.remaining_evaluations() == 0) return;
-        for (Eigen::Index d = 0; d < D_; ++d)
-            candidate_[d] = std::clamp(global_[d] + step_ * range_[d] * rng_.normal(),
-                                       box_.lower[d], box_.upper[d]);
+        for (Eigen::Index d = 0; d < D_; ++d) {
+            const double x = global_[d] + step_ * range_[d] * rng_.normal();
+            candidate_[d] = periodic_[std::size_t(d)] ? wrapped(x, box_.lower[d], range_[d])
+                                                      : std::clamp(x, box_.lower[d], box_.upper[d]);
+        }
         Fitness fc;
         count(report_.local_search_evaluations, [&] {
             fc = run_.evaluate_one(std::span<const double>(candidate_.data(), std::size_t(D_)));
@@ -556,7 +585,8 @@ void Swarm::polish_candidate() {
         z_[d] = rng_.normal();
     step_shape_.noalias() = shape_ * z_;
     for (Eigen::Index d = 0; d < D_; ++d) {
-        polish_y_[d] = std::clamp(polish_x_[d] + sigma_ * step_shape_[d], 0.0, 1.0);
+        const double y = polish_x_[d] + sigma_ * step_shape_[d];
+        polish_y_[d] = periodic_[std::size_t(d)] ? wrapped(y, 0.0, 1.0) : std::clamp(y, 0.0, 1.0);
         candidate_[d] = box_.lower[d] + range_[d] * polish_y_[d];
     }
 }

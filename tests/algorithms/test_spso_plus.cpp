@@ -343,3 +343,44 @@ TEST_CASE("spso-plus: bad values of the new parameters are refused with their na
     CHECK_THROWS_WITH(make_algorithm("spso-plus", {{"c2_end", -1.0}}), Catch::Contains("c2_end"));
     CHECK_NOTHROW(make_algorithm("spso-plus", {{"population_end", std::int64_t(0)}}));
 }
+
+TEST_CASE(
+    "spso-plus on a shifted sphere, D = 10: the decoupled periodic chain reaches the "
+    "optimum, the paper's chain does not",
+    "[algorithms][spso-plus][spherical]") {
+    // The optimum's five 2-d points alternate between (-4, -4) and (4, 4): consecutive points
+    // 11.3 apart, farther than the longest free step (half the diagonal of [-5, 5]^2, 7.07), so
+    // the paper's chain, which builds each point from the one before, cannot reach it (as on the
+    // shifted 30-d sphere of benchmark-functions.yaml); each point is 5.66 from the centre, so
+    // the decoupled chain can.
+    // The settings of configs/experiments/beyond-the-paper-spherical.yaml for functions.
+    SpsoPlus::Settings s;
+    s.population = 50;
+    s.swarms = 1;
+    s.inertia = 0.9;
+    s.inertia_end = 0.2;
+    s.time_varying_acceleration = false;
+    s.c1 = s.c2 = 1.49618;
+    Vector optimum(10);
+    for (Eigen::Index i = 0; i < 10; ++i)
+        optimum[i] = (i / 2) % 2 == 0 ? -4.0 : 4.0;
+    const AnyProblem problem = ShiftedSphere(10, optimum);
+    ParameterSet decoupled = default_parameters(test_registry().encoding("spherical-chain").info);
+    decoupled.set("chain_length", std::int64_t(1));
+    decoupled.set("azimuth", std::string("periodic"));
+    const AnyEncoding old_chain = make_encoding(test_registry(), "spherical-chain", problem);
+    const AnyEncoding new_chain =
+        make_encoding(test_registry(), "spherical-chain", decoupled, problem);
+    REQUIRE(new_chain.periodic_coordinates().size() == 5);  // five 2-d points, one azimuth each
+    for (const std::uint64_t seed : {1u, 2u, 3u}) {
+        INFO("seed " << seed);
+        auto best = [&](const AnyEncoding& e) {
+            // check_bounds: every genotype the swarm asks for, wrapped or not, is in the box.
+            Run run(problem, e, evaluations(20000), seed, {}, RunOptions{.check_bounds = true});
+            SpsoPlus(s).optimize_with_report(run);
+            return run.best().value;
+        };
+        CHECK(best(new_chain) < 1e-8);
+        CHECK(best(old_chain) > 1e-4);
+    }
+}

@@ -1,11 +1,16 @@
 #include "starling/core/encodings/cartesian.hpp"
 #include "starling/core/encodings/hyperspherical.hpp"
 #include "starling/core/encodings/phase_angle.hpp"
+#include "starling/core/encodings/register.hpp"
 #include "starling/core/encodings/spherical_chain.hpp"
+#include "starling/core/error.hpp"
+#include "starling/core/random.hpp"
+#include "starling/core/registry.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <vector>
 
@@ -234,4 +239,212 @@ TEST_CASE("an encoding written for 0.1.0, with repair() for repair_rule(), still
     CHECK(old.repair_rule() == "clamp: the old name");
     const AnyEncoding cartesian = Cartesian(EncodingContext{Bounds::uniform(2, 0.0, 1.0), {}});
     CHECK_FALSE(cartesian.repair_rule().empty());
+}
+
+namespace {
+
+// The coordinates where two decision vectors differ by more than rounding.
+std::vector<std::size_t> moved(const std::vector<double>& a, const std::vector<double>& b) {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::abs(a[i] - b[i]) > 1e-9) out.push_back(i);
+    return out;
+}
+
+ParameterSet encoding_parameters(const Registry& registry, const std::string& name,
+                                 const std::map<std::string, ParameterValue>& given) {
+    return resolve_parameters(registry.encoding(name).info, given, ConfigLocation{"test", name});
+}
+
+}  // namespace
+
+TEST_CASE("spherical-chain chain_length 1: a step moves its own point and no other",
+          "[encodings][spherical]") {
+    const Bounds box = Bounds::uniform(9, -10, 10);  // three 3-d points
+    const std::vector<double> g{3, 0.1, 0.5, 4, -0.2, 1.0, 2, 0.3, -2.0};
+    std::vector<double> changed = g;
+    changed[0] = 5;     // the first point's step length
+    changed[2] = -1.5;  // and its azimuth
+    SphericalChain whole(EncodingContext{box, std::nullopt}, {});
+    SphericalChain decoupled(EncodingContext{box, std::nullopt}, {.chain_length = 1});
+    CHECK(whole.chain_length() == 3);  // 0: one chain through the three points
+    CHECK(decoupled.chain_length() == 1);
+    // One chain: the first step carries every point after it.
+    CHECK(moved(decode(whole, g), decode(whole, changed)) ==
+          std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8});
+    // Decoupled: only the first point's three coordinates move.
+    CHECK(moved(decode(decoupled, g), decode(decoupled, changed)) ==
+          std::vector<std::size_t>{0, 1, 2});
+    // Each point is the origin plus its own step: (4, -0.2, 1.0) from the centre (0, 0, 0).
+    const auto x = decode(decoupled, g);
+    CHECK(x[3] == Approx(4 * std::cos(-0.2) * std::cos(1.0)));
+    CHECK(x[4] == Approx(4 * std::cos(-0.2) * std::sin(1.0)));
+    CHECK(x[5] == Approx(4 * std::sin(-0.2)));
+    // Round trip.
+    std::vector<double> back(g.size());
+    decoupled.encode(x, back);
+    for (std::size_t i = 0; i < g.size(); ++i)
+        CHECK(back[i] == Approx(g[i]).margin(1e-12));
+}
+
+TEST_CASE("spherical-chain chain_length 2: chains of two points, each from the origin",
+          "[encodings][spherical]") {
+    const Bounds box = Bounds::uniform(8, -10, 10);  // four 2-d points
+    SphericalChain pairs(EncodingContext{box, std::nullopt}, {.chain_length = 2});
+    // (r, phi): (1, 0), (1, pi/2), (2, pi), (1, -pi/2)
+    const auto x = decode(pairs, {1, 0, 1, pi / 2, 2, pi, 1, -pi / 2});
+    CHECK(x[0] == Approx(1));
+    CHECK(x[1] == Approx(0).margin(1e-12));
+    CHECK(x[2] == Approx(1));  // chained to the first point
+    CHECK(x[3] == Approx(1));
+    CHECK(x[4] == Approx(-2));  // a new chain from the origin
+    CHECK(x[5] == Approx(0).margin(1e-12));
+    CHECK(x[6] == Approx(-2));
+    CHECK(x[7] == Approx(-1));
+    // Anchored chains (paths) keep one chain by default.
+    ChainAnchor anchor{vec({0, 0, 0}), vec({30, 40, 0}), 3, ""};
+    const Bounds path_box = Bounds::uniform(6, -100, 100);
+    CHECK(SphericalChain(EncodingContext{path_box, anchor}, {}).chain_length() == 2);
+}
+
+TEST_CASE("spherical-chain azimuth periodic: one turn, declared periodic, a and a + 2 pi alike",
+          "[encodings][spherical]") {
+    const Bounds box = Bounds::uniform(6, -10, 10);
+    SphericalChain chain(EncodingContext{box, std::nullopt},
+                         {.chain_length = 1, .periodic_azimuth = true});
+    CHECK(chain.genotype_bounds().lower[2] == Approx(-pi));
+    CHECK(chain.genotype_bounds().upper[2] == Approx(pi));
+    CHECK(chain.genotype_bounds().upper[5] - chain.genotype_bounds().lower[5] == Approx(2 * pi));
+    CHECK(chain.periodic_coordinates() == std::vector<std::size_t>{2, 5});
+    const AnyEncoding any = chain;
+    CHECK(std::vector<std::size_t>(any.periodic_coordinates().begin(),
+                                   any.periodic_coordinates().end()) ==
+          std::vector<std::size_t>{2, 5});
+    // The default declares nothing periodic, nor does an encoding without the member.
+    CHECK(SphericalChain(EncodingContext{box, std::nullopt}, {}).periodic_coordinates().empty());
+    CHECK(
+        AnyEncoding(Cartesian(EncodingContext{box, std::nullopt})).periodic_coordinates().empty());
+    for (const double a : {-3.0, -0.5, 0.0, 1.2, 3.1}) {
+        INFO("azimuth " << a);
+        const auto x = decode(chain, {4, 0.3, a, 2, -0.4, -a});
+        const auto turned = decode(chain, {4, 0.3, a + 2 * pi, 2, -0.4, -a - 2 * pi});
+        for (std::size_t i = 0; i < x.size(); ++i)
+            CHECK(turned[i] == Approx(x[i]).margin(1e-12));
+    }
+    // Encode lands inside the one turn.
+    std::vector<double> g(6);
+    chain.encode(std::vector<double>{-3, -0.1, 1, -2, 0.1, -1}, g);
+    CHECK(chain.genotype_bounds().contains(g));
+    CHECK_THROWS_WITH(SphericalChain(EncodingContext{box, std::nullopt},
+                                     {.azimuth_limit = 1.0, .periodic_azimuth = true}),
+                      Catch::Contains("azimuth_limit"));
+}
+
+TEST_CASE("spherical-chain and hyperspherical new options decode inside the box",
+          "[encodings][spherical]") {
+    const Bounds box(vec({-5, 0, -1, -5, 0, -1}), vec({5, 2, 1, 5, 2, 1}));
+    SphericalChain chain(EncodingContext{box, std::nullopt},
+                         {.chain_length = 1, .periodic_azimuth = true});
+    Hyperspherical blocks(EncodingContext{box, std::nullopt},
+                          {.block_size = 2, .periodic_azimuth = true});
+    Random random(7);
+    for (int k = 0; k < 200; ++k) {
+        for (const AnyEncoding& e : {AnyEncoding(chain), AnyEncoding(blocks)}) {
+            const Bounds& gb = e.genotype_bounds();
+            std::vector<double> g(gb.size()), x(e.decision_dimension());
+            for (std::size_t i = 0; i < g.size(); ++i)
+                g[i] = gb.lower[Eigen::Index(i)] + gb.width(i) * random.uniform();
+            e.decode(g, x);
+            CHECK(box.contains(x));
+        }
+    }
+}
+
+TEST_CASE("hyperspherical block_size: blocks of the vector, each its own spherical vector",
+          "[encodings]") {
+    const Bounds box = Bounds::uniform(5, -10, 10);
+    Hyperspherical whole(EncodingContext{box, std::nullopt}, {});
+    Hyperspherical pairs(EncodingContext{box, std::nullopt}, {.block_size = 2});
+    CHECK(whole.block_size() == 5);
+    CHECK(pairs.block_size() == 2);
+    // Blocks (x1, x2), (x3, x4), (x5): (r, phi), (r, phi), (r) with r in [-r_max, r_max].
+    const Bounds& gb = pairs.genotype_bounds();
+    CHECK(gb.upper[0] == Approx(0.5 * std::sqrt(800.0)));
+    CHECK(gb.lower[0] == 0.0);
+    CHECK(gb.lower[1] == Approx(-2 * pi));  // the interval azimuth: two turns
+    CHECK(gb.upper[2] == Approx(0.5 * std::sqrt(800.0)));
+    CHECK(gb.lower[4] == Approx(-10));
+    CHECK(gb.upper[4] == Approx(10));
+    CHECK(pairs.periodic_coordinates().empty());
+    const std::vector<double> g{3, 0.5, 4, -2.0, -7};
+    const auto x = decode(pairs, g);
+    CHECK(x[0] == Approx(3 * std::cos(0.5)));
+    CHECK(x[1] == Approx(3 * std::sin(0.5)));
+    CHECK(x[2] == Approx(4 * std::cos(-2.0)));
+    CHECK(x[3] == Approx(4 * std::sin(-2.0)));
+    CHECK(x[4] == Approx(-7));
+    // An angle moves its own block only; in one vector theta_1 moves all but the first.
+    std::vector<double> changed = g;
+    changed[1] = 1.5;
+    CHECK(moved(x, decode(pairs, changed)) == std::vector<std::size_t>{0, 1});
+    const std::vector<double> one{6, 1.0, 1.2, 0.7, 0.4};
+    std::vector<double> one_changed = one;
+    one_changed[1] = 1.3;
+    CHECK(moved(decode(whole, one), decode(whole, one_changed)) ==
+          std::vector<std::size_t>{0, 1, 2, 3, 4});
+    // Round trip; and a periodic azimuth: one turn, a and a + 2 pi alike.
+    const std::vector<double> point{3, -4, 5, 1, -2};
+    std::vector<double> back(5);
+    pairs.encode(point, back);
+    const auto again = decode(pairs, back);
+    for (std::size_t i = 0; i < 5; ++i)
+        CHECK(again[i] == Approx(point[i]));
+    Hyperspherical periodic(EncodingContext{box, std::nullopt},
+                            {.block_size = 3, .periodic_azimuth = true});
+    CHECK(periodic.periodic_coordinates() == std::vector<std::size_t>{2, 4});
+    CHECK(periodic.genotype_bounds().upper[2] == Approx(pi));
+    CHECK(periodic.genotype_bounds().lower[4] == Approx(-pi));
+    const auto a = decode(periodic, {5, 1.0, 2.5, 4, -3.0});
+    const auto b = decode(periodic, {5, 1.0, 2.5 - 2 * pi, 4, -3.0 + 2 * pi});
+    for (std::size_t i = 0; i < 5; ++i)
+        CHECK(b[i] == Approx(a[i]).margin(1e-12));
+}
+
+TEST_CASE("hyperspherical block_size 0 and block_size D decode the same bits", "[encodings]") {
+    const Bounds box = Bounds::uniform(7, -3, 4);
+    Hyperspherical whole(EncodingContext{box, std::nullopt}, {});
+    Hyperspherical same(EncodingContext{box, std::nullopt}, {.block_size = 7});
+    CHECK(whole.genotype_bounds().lower == same.genotype_bounds().lower);
+    CHECK(whole.genotype_bounds().upper == same.genotype_bounds().upper);
+    const std::vector<double> g{2.5, 0.3, 2.9, 1.1, 0.2, 1.7, -4.0};
+    CHECK(decode(whole, g) == decode(same, g));
+}
+
+TEST_CASE("the encodings' new options are refused with their names when wrong", "[encodings]") {
+    Registry registry;
+    register_components(registry);
+    auto bad = [&](const std::string& name, const std::string& key, ParameterValue value) {
+        return encoding_parameters(registry, name, {{key, std::move(value)}});
+    };
+    CHECK_THROWS_WITH(bad("spherical-chain", "chain_length", std::int64_t(-1)),
+                      Catch::Contains("chain_length"));
+    CHECK_THROWS_WITH(bad("spherical-chain", "azimuth", std::string("wrapped")),
+                      Catch::Contains("azimuth") && Catch::Contains("periodic"));
+    CHECK_THROWS_WITH(bad("hyperspherical", "block_size", std::int64_t(-2)),
+                      Catch::Contains("block_size"));
+    CHECK_THROWS_WITH(bad("hyperspherical", "azimuth", std::string("clamped")),
+                      Catch::Contains("azimuth"));
+    // A periodic azimuth spans one turn: a limit other than pi contradicts it.
+    const ParameterSet both =
+        encoding_parameters(registry, "spherical-chain",
+                            {{"azimuth", std::string("periodic")}, {"azimuth_limit", 0.5}});
+    const EncodingContext context{Bounds::uniform(6, -1, 1), std::nullopt};
+    CHECK_THROWS_AS(registry.encoding("spherical-chain").make(both, context), ConfigError);
+    CHECK_THROWS_WITH(registry.encoding("spherical-chain").make(both, context),
+                      Catch::Contains("azimuth_limit"));
+    const ParameterSet fine = encoding_parameters(
+        registry, "spherical-chain",
+        {{"azimuth", std::string("periodic")}, {"chain_length", std::int64_t(1)}});
+    CHECK(registry.encoding("spherical-chain").make(fine, context).periodic_coordinates().size() ==
+          2);
 }

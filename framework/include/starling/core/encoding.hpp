@@ -11,6 +11,9 @@
 // text, e.g. "clamp-chain: ..."), decode(genotype, decision).
 // Optional: encode(decision, genotype), for seeding an optimizer with known solutions and for
 // the problem's own initial distribution (initialization: problem).
+// Optional: periodic_coordinates(), the genotype indices that are angles on a circle (the
+// genotype box spans exactly one period there): an optimizer may wrap them round instead of
+// clamping them; one that does not treats them as any other coordinate.
 // AnyEncoding::decode_batch() decodes a whole population with one virtual call; it calls the
 // encoding's decode() once per column.
 //
@@ -54,6 +57,11 @@ concept Encoding = requires(const E& e, std::span<const double> g, std::span<dou
 &&(HasRepairRule<E> || HasRepair010<E>);
 
 template <class E>
+concept HasPeriodicCoordinates = requires(const E& e) {
+    { e.periodic_coordinates() } -> std::convertible_to<std::span<const std::size_t>>;
+};
+
+template <class E>
 concept HasEncode = requires(const E& e, std::span<const double> x, std::span<double> g) {
     e.encode(x, g);
 };
@@ -87,6 +95,10 @@ class AnyEncoding {
     // Decodes every column of G into the same column of X. One virtual call per batch.
     void decode_batch(const MatrixView& G, MatrixOut X) const { self_->decode_batch(G, X); }
     bool can_encode() const { return self_->can_encode(); }
+    // The genotype indices the encoding declares periodic (empty when it declares none).
+    std::span<const std::size_t> periodic_coordinates() const {
+        return self_->periodic_coordinates();
+    }
     // Throws starling::Error when the encoding has no encode().
     void encode(std::span<const double> x, std::span<double> g) const { self_->encode(x, g); }
 
@@ -107,6 +119,7 @@ class AnyEncoding {
         virtual void decode(std::span<const double> g, std::span<double> x) const = 0;
         virtual void decode_batch(const MatrixView& G, MatrixOut X) const = 0;
         virtual bool can_encode() const = 0;
+        virtual std::span<const std::size_t> periodic_coordinates() const = 0;
         virtual void encode(std::span<const double> x, std::span<double> g) const = 0;
     };
     template <class E>
@@ -130,6 +143,12 @@ class AnyEncoding {
                 value.decode(column(G, j), column(X, j));
         }
         bool can_encode() const override { return HasEncode<E>; }
+        std::span<const std::size_t> periodic_coordinates() const override {
+            if constexpr (HasPeriodicCoordinates<E>)
+                return value.periodic_coordinates();
+            else
+                return {};
+        }
         void encode(std::span<const double> x, std::span<double> g) const override;
         E value;
     };

@@ -20,62 +20,90 @@ Hyperspherical::Hyperspherical(const EncodingContext& context, const Options& op
     if (d == 0) throw Error("hyperspherical: the problem has no variables");
     centre_ = options.centre.value_or((decision_.lower + decision_.upper) / 2.0);
     if (centre_.size() != d) throw Error("hyperspherical: centre has the wrong dimension");
-    const double radius = options.radius.value_or(0.5 * (decision_.upper - decision_.lower).norm());
-    if (!(radius > 0.0)) throw Error("hyperspherical: the radius must be positive");
+    if (options.radius && !(*options.radius > 0.0))
+        throw Error("hyperspherical: the radius must be positive");
+    // 0, or a block at least as long as the vector, is one vector.
+    block_ =
+        options.block_size == 0 ? std::size_t(d) : std::min(options.block_size, std::size_t(d));
+    // Two turns for the last angle by default, so that no direction lies on the edge of the box
+    // (see the spherical chain); one turn, wrapped by the optimizer, when periodic.
+    const double azimuth_half_range = options.periodic_azimuth ? pi : 2 * pi;
     Vector lo(d), hi(d);
-    if (d == 1) {
-        lo[0] = -radius;
-        hi[0] = radius;
-    } else {
-        lo[0] = 0.0;
-        hi[0] = radius;
-        for (Eigen::Index i = 1; i < d - 1; ++i) {
-            lo[i] = 0.0;
-            hi[i] = pi;
+    for (Eigen::Index first = 0; first < d; first += Eigen::Index(block_)) {
+        const Eigen::Index m = std::min(Eigen::Index(block_), d - first);
+        const double radius = options.radius.value_or(
+            0.5 * (decision_.upper.segment(first, m) - decision_.lower.segment(first, m)).norm());
+        if (!(radius > 0.0)) throw Error("hyperspherical: the radius must be positive");
+        if (m == 1) {
+            lo[first] = -radius;
+            hi[first] = radius;
+            continue;
         }
-        // Two turns for the last angle, so that no direction lies on the edge of the box (see
-        // the spherical chain).
-        lo[d - 1] = -2 * pi;
-        hi[d - 1] = 2 * pi;
+        lo[first] = 0.0;
+        hi[first] = radius;
+        for (Eigen::Index i = 1; i < m - 1; ++i) {
+            lo[first + i] = 0.0;
+            hi[first + i] = pi;
+        }
+        lo[first + m - 1] = -azimuth_half_range;
+        hi[first + m - 1] = azimuth_half_range;
+        if (options.periodic_azimuth) periodic_.push_back(std::size_t(first + m - 1));
     }
     genotype_ = Bounds(lo, hi);
 }
 
 void Hyperspherical::decode(std::span<const double> g, std::span<double> x) const {
+    for (std::size_t first = 0; first < x.size(); first += block_) {
+        const std::size_t m = std::min(block_, x.size() - first);
+        decode_block(g.subspan(first, m), x.subspan(first, m), first);
+    }
+    decision_.clamp(x);
+}
+
+void Hyperspherical::decode_block(std::span<const double> g, std::span<double> x,
+                                  std::size_t offset) const {
     const std::size_t d = x.size();
+    const double* centre = centre_.data() + offset;
     if (d == 1) {
-        x[0] = std::clamp(centre_[0] + g[0], decision_.lower[0], decision_.upper[0]);
+        x[0] = centre[0] + g[0];
         return;
     }
     const double r = g[0];
     double sines = 1.0;  // product of sin(theta_1) .. sin(theta_{i-1})
     // The angles' sines and cosines a block at a time on the vector units (vector_math.hpp).
-    constexpr std::size_t block = 32;
-    std::array<double, block> sin_theta, cos_theta;
-    for (std::size_t first = 0; first + 1 < d; first += block) {
-        const std::size_t count = std::min(block, d - 1 - first);
+    constexpr std::size_t chunk = 32;
+    std::array<double, chunk> sin_theta, cos_theta;
+    for (std::size_t first = 0; first + 1 < d; first += chunk) {
+        const std::size_t count = std::min(chunk, d - 1 - first);
         vector_math::sincos(g.subspan(first + 1, count), std::span(sin_theta.data(), count),
                             std::span(cos_theta.data(), count));
         for (std::size_t j = 0; j < count; ++j) {
             const std::size_t i = first + j;
-            x[i] = centre_[Eigen::Index(i)] + r * sines * cos_theta[j];
+            x[i] = centre[i] + r * sines * cos_theta[j];
             sines *= sin_theta[j];
         }
     }
-    x[d - 1] = centre_[Eigen::Index(d - 1)] + r * sines;
-    decision_.clamp(x);
+    x[d - 1] = centre[d - 1] + r * sines;
 }
 
 void Hyperspherical::encode(std::span<const double> x, std::span<double> g) const {
+    for (std::size_t first = 0; first < x.size(); first += block_) {
+        const std::size_t m = std::min(block_, x.size() - first);
+        encode_block(x.subspan(first, m), g.subspan(first, m), first);
+    }
+    genotype_.clamp(g);
+}
+
+void Hyperspherical::encode_block(std::span<const double> x, std::span<double> g,
+                                  std::size_t offset) const {
     const std::size_t d = x.size();
     if (d == 1) {
-        g[0] = x[0] - centre_[0];
-        genotype_.clamp(g);
+        g[0] = x[0] - centre_[Eigen::Index(offset)];
         return;
     }
     Vector v(static_cast<Eigen::Index>(d));
     for (std::size_t i = 0; i < d; ++i)
-        v[Eigen::Index(i)] = x[i] - centre_[Eigen::Index(i)];
+        v[Eigen::Index(i)] = x[i] - centre_[Eigen::Index(offset + i)];
     g[0] = v.norm();
     // theta_i = atan2(|v_{i+1..D}|, v_i) for i < D-1; the last angle is atan2(v_D, v_{D-1}).
     for (std::size_t i = 0; i + 2 < d; ++i) {
@@ -83,7 +111,6 @@ void Hyperspherical::encode(std::span<const double> x, std::span<double> g) cons
         g[i + 1] = vector_math::atan2(tail, v[Eigen::Index(i)]);
     }
     g[d - 1] = vector_math::atan2(v[Eigen::Index(d - 1)], v[Eigen::Index(d - 2)]);
-    genotype_.clamp(g);
 }
 
 }  // namespace starling::encodings

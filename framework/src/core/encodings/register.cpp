@@ -23,6 +23,8 @@ SphericalChain::Options chain_options(const ParameterSet& p, const EncodingConte
     o.free_step = p.real("free_step");
     if (p.real("elevation_limit") > 0) o.elevation_limit = p.real("elevation_limit");
     if (p.real("azimuth_limit") > 0) o.azimuth_limit = p.real("azimuth_limit");
+    o.chain_length = std::size_t(p.integer("chain_length"));
+    o.periodic_azimuth = p.text("azimuth") == "periodic";
     return o;
 }
 
@@ -56,7 +58,15 @@ void register_components(Registry& registry) {
                          "largest |elevation| in radians; 0: pi/4 anchored, pi/2 free"),
           real_parameter("azimuth_limit", 0.0, 0.0, 2 * std::numbers::pi,
                          "largest |azimuth - bearing to goal| in radians; 0: pi/4 anchored, "
-                         "2 pi free")}},
+                         "2 pi free"),
+          integer_parameter("chain_length", 0, 0, {},
+                            "points per chain: every chain_length-th point starts again from "
+                            "the origin; 1: every point one step from the origin (decoupled, "
+                            "for functions); 0: one chain through all points (the paper's)"),
+          choice_parameter("azimuth", "interval", {"interval", "periodic"},
+                           "interval: a bounded range, clamped (the paper's); periodic: one turn, "
+                           "wrapped round by optimizers that honour periodic coordinates "
+                           "(spso-plus)")}},
         [](const ParameterSet& p, const EncodingContext& c) {
             return AnyEncoding(SphericalChain(c, chain_options(p, c)));
         }});
@@ -67,13 +77,23 @@ void register_components(Registry& registry) {
          {real_list_parameter("centre", std::vector<double>{},
                               "the centre; empty: the centre of the problem's box"),
           real_parameter("radius", 0.0, 0.0, {},
-                         "largest r; 0: half the diagonal of the problem's box")}},
+                         "largest r; 0: half the diagonal of the problem's box (of the block's "
+                         "part of it)"),
+          integer_parameter("block_size", 0, 0, {},
+                            "coordinates per spherical vector; the vector is cut into blocks "
+                            "(2: polar pairs, no poles); 0: one vector of the problem's dimension"),
+          choice_parameter("azimuth", "interval", {"interval", "periodic"},
+                           "the last angle of each vector: interval (two turns, clamped) or "
+                           "periodic (one turn, wrapped round by optimizers that honour periodic "
+                           "coordinates)")}},
         [](const ParameterSet& p, const EncodingContext& c) {
             Hyperspherical::Options o;
             const auto& centre = p.real_list("centre");
             if (!centre.empty())
                 o.centre = Eigen::Map<const Vector>(centre.data(), Eigen::Index(centre.size()));
             if (p.real("radius") > 0) o.radius = p.real("radius");
+            o.block_size = std::size_t(p.integer("block_size"));
+            o.periodic_azimuth = p.text("azimuth") == "periodic";
             return AnyEncoding(Hyperspherical(c, o));
         }});
 }

@@ -28,6 +28,8 @@ SphericalChain::SphericalChain(const EncodingContext& context, const Options& op
             "spherical-chain: the problem's dimension {} is not a multiple of point_dimension {}",
             d, k_));
     points_ = d / k_;
+    // 0, or a length of at least the whole chain, is one chain (the paper's).
+    chain_length_ = options.chain_length == 0 ? points_ : std::min(options.chain_length, points_);
 
     convention_ = options.convention;
     const auto K = Eigen::Index(k_);
@@ -59,6 +61,15 @@ SphericalChain::SphericalChain(const EncodingContext& context, const Options& op
         max_step = options.free_step * (hi - lo).norm();
         phi0_ = 0.0;
     }
+    if (options.periodic_azimuth) {
+        // One turn about the centre of the range; the optimizer wraps it.
+        if (options.azimuth_limit && *options.azimuth_limit != pi)
+            throw ConfigError(ConfigLocation{"", "azimuth_limit"},
+                              fmt::format("spherical-chain: a periodic azimuth spans one turn; "
+                                          "azimuth_limit must be 0 (or pi), not {}",
+                                          *options.azimuth_limit));
+        azimuth_limit = pi;
+    }
     if (!(max_step > 0.0))
         throw Error("spherical-chain: the maximum step is zero (start equals goal, or a flat box)");
 
@@ -73,6 +84,7 @@ SphericalChain::SphericalChain(const EncodingContext& context, const Options& op
         }
         glo[base + K - 1] = phi0_ - azimuth_limit;
         ghi[base + K - 1] = phi0_ + azimuth_limit;
+        if (options.periodic_azimuth) periodic_.push_back(std::size_t(base + K - 1));
     }
     genotype_ = Bounds(glo, ghi);
 }
@@ -97,6 +109,11 @@ void SphericalChain::decode(std::span<const double> g, std::span<double> x) cons
                             std::span(cosines.data(), n));
         for (std::size_t p = 0; p < count; ++p) {
             const std::size_t i = (first + p) * k_;
+            if ((first + p) % chain_length_ == 0) {  // a chain starts at the origin
+                px = origin_[0];
+                py = origin_[1];
+                pz = k_ == 3 ? origin_[2] : 0.0;
+            }
             const std::size_t azimuth = p * per_point + per_point - 1;
             const double sin_phi = sines[azimuth], cos_phi = cosines[azimuth];
             const double along_x = reference ? sin_phi : cos_phi;
@@ -128,6 +145,7 @@ void SphericalChain::encode(std::span<const double> x, std::span<double> g) cons
     const auto K = Eigen::Index(k_);
     for (std::size_t p = 0; p < points_; ++p) {
         const auto base = Eigen::Index(p * k_);
+        if (p % chain_length_ == 0) previous = origin_;
         const Vector point = Eigen::Map<const Vector>(x.data() + base, K);
         const Vector step = point - previous;
         const double horizontal = std::hypot(step[0], step[1]);

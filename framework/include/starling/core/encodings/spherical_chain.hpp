@@ -26,10 +26,25 @@
 //
 // Repair ("clamp-chain"): each coordinate is clamped to the problem's bounds as soon as it is
 // computed, and the next point is built from the clamped point. This is the public code's rule.
+//
+// Two options for decision vectors that are not paths (benchmark functions), both off by default
+// so that paths decode exactly as in the paper:
+// - chain_length L: the chain is cut into chains of L points, each starting again at the origin
+//   (point j is built from point j-1 unless j is a multiple of L, then from the origin). With
+//   L = 1 every point is one spherical step from the origin, so a step moves its own k
+//   coordinates and nothing else: a separable function stays separable block by block. With the
+//   whole chain (L = 0) point j is the sum of j+1 steps, and a change of step 0 moves every point.
+// - azimuth: periodic: the azimuth spans exactly one turn [phi0 - pi, phi0 + pi] and is declared
+//   periodic (periodic_coordinates()): an optimizer that honours periodic coordinates (spso-plus)
+//   wraps it round the circle instead of clamping it at an edge. The default "interval" keeps a
+//   bounded interval (the paper's +-pi/4 anchored, two turns free), which every optimizer clamps:
+//   with one turn the clamped edge is a false optimum whenever the best direction lies near it,
+//   with two turns each direction has two representatives (2^points copies of every optimum).
 
 #include "starling/core/encoding.hpp"
 
 #include <optional>
+#include <vector>
 
 namespace starling::encodings {
 
@@ -43,6 +58,8 @@ class SphericalChain {
         double free_step = 0.5;  // free chains: largest step = free_step x the point box's diagonal
         std::optional<double> elevation_limit;  // radians
         std::optional<double> azimuth_limit;    // radians
+        std::size_t chain_length = 0;           // points per chain from the origin; 0: one chain
+        bool periodic_azimuth = false;          // one turn, wrapped by optimizers that honour it
     };
 
     SphericalChain(const EncodingContext& context, const Options& options);
@@ -54,6 +71,9 @@ class SphericalChain {
     std::size_t points() const { return points_; }
     const Vector& origin() const { return origin_; }
     double azimuth_centre() const { return phi0_; }
+    std::size_t chain_length() const { return chain_length_; }
+    // The genotype indices an optimizer may wrap (the azimuths under azimuth: periodic).
+    const std::vector<std::size_t>& periodic_coordinates() const { return periodic_; }
     std::string repair_rule() const {
         return "clamp-chain: each coordinate is clamped to the problem's bounds as soon as it is "
                "computed; the next point is built from the clamped point";
@@ -71,6 +91,8 @@ class SphericalChain {
     std::size_t points_ = 0;
     Convention convention_ = Convention::standard;
     double phi0_ = 0.0;
+    std::size_t chain_length_ = 0;  // 0: points_ (one chain)
+    std::vector<std::size_t> periodic_;
 };
 
 }  // namespace starling::encodings

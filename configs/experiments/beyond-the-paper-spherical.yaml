@@ -1,0 +1,47 @@
+# Beyond the paper (issue 17, item 3): SPSO's spherical encodings on functions. The free
+# spherical chain and the hyperspherical vector, old (the defaults: one chain through every
+# point, one vector, an azimuth interval of two turns) against new (chain_length: 1, every
+# 3-d or 2-d point one spherical step from the centre of the box; block_size: 2, polar pairs;
+# azimuth: periodic, one turn wrapped round by the optimizer), on the shifted sphere and the
+# shifted ellipsoid (condition 1e6), unrotated and rotated, D = 10 and 30, 10000 x D
+# evaluations, 10 runs, errors below 1e-8 counted as 0 (the CEC protocol). Cartesian pso and
+# spso-plus are the evidence of what a PSO reaches in the same cell without a spherical map.
+# spso is the paper's loop, which clamps every coordinate (it does not wrap periodic ones);
+# spso-plus wraps periodic coordinates and is run as in beyond-the-paper-functions.yaml (one
+# swarm, w from 0.9 to 0.2, constant c1 = c2 = 1.49618) with its final (1+1)-CMA-ES polish.
+# About 3 min of one core:
+#   starling run configs/experiments/beyond-the-paper-spherical.yaml --threads 1 --out results/beyond-spherical
+#   starling stats results/beyond-spherical --table summary
+# and the runs at error < 1e-8 of each cell, from runs.jsonl: docs/reproduction.md, "Beyond the
+# paper", item 3.
+name: beyond-the-paper-spherical
+description: spherical chain and hyperspherical encodings, old and new, on shifted (rotated) sphere and ellipsoid, D = 10, 30
+seed: 2014
+runs: 10
+trace_every: 10
+termination: {evaluations: 100000}
+statistics: {reference: spso-chain, metric: error, zero_below: 1e-8}
+problems:
+  # D = 10: 100000 evaluations
+  - {name: sphere, label: sphere-10, dimension: 10, shift: random, shift_seed: 1, termination: &d10 {evaluations: 100000}}
+  - {name: ellipsoid, label: ellipsoid-10, dimension: 10, shift: random, shift_seed: 2, termination: *d10}
+  - {name: ellipsoid, label: rotated-ellipsoid-10, dimension: 10, shift: random, shift_seed: 2, rotation: random, rotation_seed: 2, termination: *d10}
+  # D = 30: 300000 evaluations
+  - {name: sphere, label: sphere-30, dimension: 30, shift: random, shift_seed: 1, termination: &d30 {evaluations: 300000}}
+  - {name: ellipsoid, label: ellipsoid-30, dimension: 30, shift: random, shift_seed: 2, termination: *d30}
+  - {name: ellipsoid, label: rotated-ellipsoid-30, dimension: 30, shift: random, shift_seed: 2, rotation: random, rotation_seed: 2, termination: *d30}
+algorithms:
+  # The encodings' defaults (as in benchmark-functions.yaml)
+  - {name: spso, label: spso-chain, population: 50, encoding: spherical-chain, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  - {name: spso, label: spso-hyper, population: 50, encoding: hyperspherical, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  - {name: spso-plus, label: spso-plus-chain, population: 50, encoding: spherical-chain, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}
+  - {name: spso-plus, label: spso-plus-hyper, population: 50, encoding: hyperspherical, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}
+  # Decoupled only (spso clamps, so the periodic azimuth would be one clamped turn)
+  - {name: spso, label: spso-chain-decoupled, population: 50, encoding: {name: spherical-chain, chain_length: 1}, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  - {name: spso, label: spso-hyper-blocks, population: 50, encoding: {name: hyperspherical, block_size: 2}, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  # Decoupled and periodic
+  - {name: spso-plus, label: spso-plus-chain-new, population: 50, encoding: {name: spherical-chain, chain_length: 1, azimuth: periodic}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}
+  - {name: spso-plus, label: spso-plus-hyper-new, population: 50, encoding: {name: hyperspherical, block_size: 2, azimuth: periodic}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}
+  # No spherical map: what a PSO reaches in the same cell
+  - {name: pso, population: 50, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  - {name: spso-plus, label: spso-plus-cartesian, population: 50, encoding: cartesian, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}
