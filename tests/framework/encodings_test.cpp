@@ -347,9 +347,15 @@ TEST_CASE("spherical-chain and hyperspherical new options decode inside the box"
                          {.chain_length = 1, .periodic_azimuth = true});
     Hyperspherical blocks(EncodingContext{box, std::nullopt},
                           {.block_size = 2, .periodic_azimuth = true});
+    SphericalChain chain_to_edge(
+        EncodingContext{box, std::nullopt},
+        {.chain_length = 1, .periodic_azimuth = true, .length_to_box_edge = true});
+    Hyperspherical blocks_to_edge(EncodingContext{box, std::nullopt},
+                                  {.block_size = 4, .length_to_box_edge = true});
     Random random(7);
     for (int k = 0; k < 200; ++k) {
-        for (const AnyEncoding& e : {AnyEncoding(chain), AnyEncoding(blocks)}) {
+        for (const AnyEncoding& e : {AnyEncoding(chain), AnyEncoding(blocks),
+                                     AnyEncoding(chain_to_edge), AnyEncoding(blocks_to_edge)}) {
             const Bounds& gb = e.genotype_bounds();
             std::vector<double> g(gb.size()), x(e.decision_dimension());
             for (std::size_t i = 0; i < g.size(); ++i)
@@ -434,6 +440,10 @@ TEST_CASE("the encodings' new options are refused with their names when wrong", 
                       Catch::Contains("block_size"));
     CHECK_THROWS_WITH(bad("hyperspherical", "azimuth", std::string("clamped")),
                       Catch::Contains("azimuth"));
+    CHECK_THROWS_WITH(bad("spherical-chain", "length", std::string("far")),
+                      Catch::Contains("length") && Catch::Contains("to-box-edge"));
+    CHECK_THROWS_WITH(bad("hyperspherical", "length", std::string("far")),
+                      Catch::Contains("length"));
     // A periodic azimuth spans one turn: a limit other than pi contradicts it.
     const ParameterSet both =
         encoding_parameters(registry, "spherical-chain",
@@ -447,4 +457,54 @@ TEST_CASE("the encodings' new options are refused with their names when wrong", 
         {{"azimuth", std::string("periodic")}, {"chain_length", std::int64_t(1)}});
     CHECK(registry.encoding("spherical-chain").make(fine, context).periodic_coordinates().size() ==
           2);
+}
+
+TEST_CASE("length to-box-edge: r is the fraction of the way to the box's edge, nothing clamped",
+          "[encodings][spherical]") {
+    // A 2-d point box [-4, 6] x [-1, 1] about its centre (1, 0).
+    const Bounds box(vec({-4, -1}), vec({6, 1}));
+    SphericalChain chain(EncodingContext{box, std::nullopt},
+                         {.chain_length = 1, .length_to_box_edge = true});
+    CHECK(chain.genotype_bounds().lower[0] == 0.0);
+    CHECK(chain.genotype_bounds().upper[0] == 1.0);
+    // Along +x the edge is 5 away, along +y 1 away, along 45 degrees the top edge at sqrt(2).
+    auto x = decode(chain, {1.0, 0.0});
+    CHECK(x[0] == Approx(6));
+    CHECK(x[1] == Approx(0).margin(1e-12));
+    x = decode(chain, {0.5, pi / 2});
+    CHECK(x[0] == Approx(1));
+    CHECK(x[1] == Approx(0.5));
+    x = decode(chain, {1.0, pi / 4});
+    CHECK(x[0] == Approx(2));
+    CHECK(x[1] == Approx(1));
+    // Absolute steps of the same genotypes beyond the edge are all clamped onto one point; to
+    // the edge, distinct r stay distinct.
+    SphericalChain absolute(EncodingContext{box, std::nullopt}, {.chain_length = 1});
+    CHECK(decode(absolute, {3.0, pi / 2}) == decode(absolute, {4.0, pi / 2}));
+    CHECK(decode(chain, {0.6, pi / 2}) != decode(chain, {0.8, pi / 2}));
+    // Round trips, for the chain and the hyperspherical blocks.
+    Hyperspherical blocks(EncodingContext{Bounds::uniform(5, -10, 10), std::nullopt},
+                          {.block_size = 2, .length_to_box_edge = true});
+    CHECK(blocks.genotype_bounds().upper[0] == 1.0);
+    CHECK(blocks.genotype_bounds().lower[4] == -1.0);  // the block of one coordinate
+    const auto edge = decode(blocks, {1.0, pi / 4, 0.5, 0.0, -1.0});
+    CHECK(edge[0] == Approx(10));
+    CHECK(edge[1] == Approx(10));
+    CHECK(edge[2] == Approx(5));
+    CHECK(edge[4] == Approx(-10));
+    const std::vector<double> point{3, -4, 5, 1, -2};
+    std::vector<double> g(5);
+    blocks.encode(point, g);
+    CHECK(blocks.genotype_bounds().contains(g));
+    const auto back = decode(blocks, g);
+    for (std::size_t i = 0; i < 5; ++i)
+        CHECK(back[i] == Approx(point[i]));
+    std::vector<double> h(2);
+    chain.encode(std::vector<double>{-2.5, 0.3}, h);
+    const auto again = decode(chain, h);
+    CHECK(again[0] == Approx(-2.5));
+    CHECK(again[1] == Approx(0.3));
+    CHECK_THROWS_WITH(Hyperspherical(EncodingContext{Bounds::uniform(4, -1, 1), std::nullopt},
+                                     {.radius = 2.0, .length_to_box_edge = true}),
+                      Catch::Contains("radius"));
 }

@@ -25,6 +25,7 @@ SphericalChain::Options chain_options(const ParameterSet& p, const EncodingConte
     if (p.real("azimuth_limit") > 0) o.azimuth_limit = p.real("azimuth_limit");
     o.chain_length = std::size_t(p.integer("chain_length"));
     o.periodic_azimuth = p.text("azimuth") == "periodic";
+    o.length_to_box_edge = p.text("length") == "to-box-edge";
     return o;
 }
 
@@ -66,7 +67,11 @@ void register_components(Registry& registry) {
           choice_parameter("azimuth", "interval", {"interval", "periodic"},
                            "interval: a bounded range, clamped (the paper's); periodic: one turn, "
                            "wrapped round by optimizers that honour periodic coordinates "
-                           "(spso-plus)")}},
+                           "(spso-plus)"),
+          choice_parameter("length", "absolute", {"absolute", "to-box-edge"},
+                           "the step length r: absolute (r in [0, r_max], a point beyond the box "
+                           "clamped onto it) or to-box-edge (r in [0, 1], the fraction of the way "
+                           "to the box's edge in the step's direction: nothing clamped)")}},
         [](const ParameterSet& p, const EncodingContext& c) {
             return AnyEncoding(SphericalChain(c, chain_options(p, c)));
         }});
@@ -85,7 +90,11 @@ void register_components(Registry& registry) {
           choice_parameter("azimuth", "interval", {"interval", "periodic"},
                            "the last angle of each vector: interval (two turns, clamped) or "
                            "periodic (one turn, wrapped round by optimizers that honour periodic "
-                           "coordinates)")}},
+                           "coordinates)"),
+          choice_parameter("length", "absolute", {"absolute", "to-box-edge"},
+                           "r: absolute (r in [0, radius], a point beyond the box clamped onto "
+                           "it) or to-box-edge (r in [0, 1], the fraction of the way from the "
+                           "centre to the box's edge in the vector's direction)")}},
         [](const ParameterSet& p, const EncodingContext& c) {
             Hyperspherical::Options o;
             const auto& centre = p.real_list("centre");
@@ -94,6 +103,7 @@ void register_components(Registry& registry) {
             if (p.real("radius") > 0) o.radius = p.real("radius");
             o.block_size = std::size_t(p.integer("block_size"));
             o.periodic_azimuth = p.text("azimuth") == "periodic";
+            o.length_to_box_edge = p.text("length") == "to-box-edge";
             return AnyEncoding(Hyperspherical(c, o));
         }});
 }

@@ -8,13 +8,29 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace starling::encodings {
 
 namespace {
 constexpr double pi = std::numbers::pi;
+
+// How far from `start` the ray along the unit vector u leaves the box [lo, hi] (0 when start is
+// on or beyond the face the ray heads for).
+double distance_to_edge(const double* u, double* const* start, const double* lo, const double* hi,
+                        std::size_t k) {
+    double distance = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < k; ++c) {
+        if (u[c] > 0.0)
+            distance = std::min(distance, (hi[c] - *start[c]) / u[c]);
+        else if (u[c] < 0.0)
+            distance = std::min(distance, (lo[c] - *start[c]) / u[c]);
+    }
+    return std::isfinite(distance) ? std::max(distance, 0.0) : 0.0;
 }
+
+}  // namespace
 
 SphericalChain::SphericalChain(const EncodingContext& context, const Options& options)
     : decision_(context.decision_bounds) {
@@ -70,6 +86,8 @@ SphericalChain::SphericalChain(const EncodingContext& context, const Options& op
                                           *options.azimuth_limit));
         azimuth_limit = pi;
     }
+    to_box_edge_ = options.length_to_box_edge;
+    if (to_box_edge_) max_step = 1.0;  // the whole way to the edge
     if (!(max_step > 0.0))
         throw Error("spherical-chain: the maximum step is zero (start equals goal, or a flat box)");
 
@@ -118,7 +136,18 @@ void SphericalChain::decode(std::span<const double> g, std::span<double> x) cons
             const double sin_phi = sines[azimuth], cos_phi = cosines[azimuth];
             const double along_x = reference ? sin_phi : cos_phi;
             const double along_y = reference ? cos_phi : sin_phi;
-            if (k_ == 3) {
+            if (to_box_edge_) {
+                // The unit direction, then the distance to the box's edge along it.
+                const double cos_psi = k_ == 3 ? cosines[p * per_point] : 1.0;
+                const double u[3] = {cos_psi * along_x, cos_psi * along_y,
+                                     k_ == 3 ? sines[p * per_point] : 0.0};
+                double* point[3] = {&px, &py, &pz};
+                const double length = g[i] * distance_to_edge(u, point, lo + i, hi + i, k_);
+                for (std::size_t c = 0; c < k_; ++c) {
+                    *point[c] = std::clamp(*point[c] + length * u[c], lo[i + c], hi[i + c]);
+                    x[i + c] = *point[c];
+                }
+            } else if (k_ == 3) {
                 const double r = g[i];
                 const double sin_psi = sines[p * per_point], cos_psi = cosines[p * per_point];
                 const double horizontal = r * cos_psi;
@@ -158,6 +187,14 @@ void SphericalChain::encode(std::span<const double> x, std::span<double> g) cons
         while (phi - phi0_ < -pi)
             phi += 2 * pi;
         g[std::size_t(base)] = r;
+        if (to_box_edge_ && r > 0.0) {
+            double start[3] = {previous[0], previous[1], k_ == 3 ? previous[2] : 0.0};
+            double* from[3] = {&start[0], &start[1], &start[2]};
+            const double u[3] = {step[0] / r, step[1] / r, k_ == 3 ? step[2] / r : 0.0};
+            const double edge = distance_to_edge(u, from, decision_.lower.data() + base,
+                                                 decision_.upper.data() + base, k_);
+            g[std::size_t(base)] = edge > 0.0 ? r / edge : 0.0;
+        }
         if (k_ == 3) g[std::size_t(base) + 1] = vector_math::atan2(step[2], horizontal);
         g[std::size_t(base + K - 1)] = phi;
         previous = point;

@@ -23,6 +23,9 @@
 //   coordinate is (r) with r in [-r_max, r_max].
 // - azimuth: periodic: the last angle of each block spans one turn [-pi, pi] and is declared
 //   periodic (periodic_coordinates(); see spherical_chain.hpp).
+// - length: to-box-edge: r in [0, 1] (a one-coordinate block: [-1, 1]) is the fraction of the
+//   way from the centre to the edge of the block's box in the vector's direction, so nothing is
+//   clamped and no two genotypes of one direction decode to the same point (spherical_chain.hpp).
 
 #include "starling/core/encoding.hpp"
 
@@ -38,6 +41,7 @@ class Hyperspherical {
         std::optional<double> radius;
         std::size_t block_size = 0;  // 0: one vector of the problem's dimension
         bool periodic_azimuth = false;
+        bool length_to_box_edge = false;
     };
     Hyperspherical(const EncodingContext& context, const Options& options);
 
@@ -60,6 +64,7 @@ class Hyperspherical {
     Vector centre_;
     std::size_t block_ = 0;  // coordinates per block (the problem's dimension for one vector)
     std::vector<std::size_t> periodic_;
+    bool to_box_edge_ = false;
 
     void decode_block(std::span<const double> g, std::span<double> x, std::size_t offset) const;
     void encode_block(std::span<const double> x, std::span<double> g, std::size_t offset) const;

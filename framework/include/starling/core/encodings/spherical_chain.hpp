@@ -40,6 +40,11 @@
 //   bounded interval (the paper's +-pi/4 anchored, two turns free), which every optimizer clamps:
 //   with one turn the clamped edge is a false optimum whenever the best direction lies near it,
 //   with two turns each direction has two representatives (2^points copies of every optimum).
+// - length: to-box-edge: the step length r in [0, 1] is the fraction of the way from the step's
+//   start to the edge of the point's box in the step's direction, so every genotype decodes
+//   inside the box and nothing is clamped. With the default "absolute" (r in [0, r_max]) a step
+//   that leaves the box is clamped onto its face, and every genotype beyond the face decodes to
+//   the same point: flat regions in which a swarm can stall with a coordinate on the face.
 
 #include "starling/core/encoding.hpp"
 
@@ -60,6 +65,7 @@ class SphericalChain {
         std::optional<double> azimuth_limit;    // radians
         std::size_t chain_length = 0;           // points per chain from the origin; 0: one chain
         bool periodic_azimuth = false;          // one turn, wrapped by optimizers that honour it
+        bool length_to_box_edge = false;        // r: the fraction of the way to the box's edge
     };
 
     SphericalChain(const EncodingContext& context, const Options& options);
@@ -92,6 +98,7 @@ class SphericalChain {
     Convention convention_ = Convention::standard;
     double phi0_ = 0.0;
     std::size_t chain_length_ = 0;  // 0: points_ (one chain)
+    bool to_box_edge_ = false;
     std::vector<std::size_t> periodic_;
 };
 
