@@ -11,7 +11,7 @@
 # spso is the paper's loop, which clamps every coordinate (it does not wrap periodic ones);
 # spso-plus wraps periodic coordinates and runs as in beyond-the-paper-functions.yaml (one
 # swarm, w from 0.9 to 0.2, constant c1 = c2 = 1.49618, its final (1+1)-CMA-ES polish).
-# About 2 min of one core:
+# About 3 min of one core:
 #   starling run configs/experiments/beyond-the-paper-spherical.yaml --threads 1 --out results/beyond-spherical
 #   starling stats results/beyond-spherical --table summary
 # and the runs at error < 1e-8 of each cell from runs.jsonl: docs/reproduction.md, "Beyond the
@@ -51,3 +51,7 @@ algorithms:
   # No spherical map: what a PSO reaches in the same cell
   - {name: pso, population: 50, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
   - {name: spso-plus, label: spso-plus-cartesian, population: 50, encoding: cartesian, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}
+  # The rotated ellipsoids: the same with 30 % of the run for the CMA-ES polish instead of 5 %
+  - {name: spso-plus, label: spso-plus-chain-new-polish30, population: 50, encoding: {name: spherical-chain, chain_length: 1, azimuth: periodic, length: to-box-edge}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618, polish: 0.3}
+  - {name: spso-plus, label: spso-plus-hyper-new-polish30, population: 50, encoding: {name: hyperspherical, block_size: 2, azimuth: periodic, length: to-box-edge}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618, polish: 0.3}
+  - {name: spso-plus, label: spso-plus-cartesian-polish30, population: 50, encoding: cartesian, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618, polish: 0.3}
