@@ -188,8 +188,7 @@ class OverheadReporter : public benchmark::ConsoleReporter {
                 std::cout << fmt::format(
                     "  {:<14} {:6.1f} %  overhead ({:.3f} against {:.3f} microseconds; target "
                     "<= 10 %)\n",
-                    what, 100.0 * (a->second / b->second - 1.0), a->second * 1e6,
-                    b->second * 1e6);
+                    what, 100.0 * (a->second / b->second - 1.0), a->second * 1e6, b->second * 1e6);
         }
     }
 
