@@ -1,11 +1,13 @@
 #include "starling/algorithms/pso.hpp"
 
+#include "detail/periodic.hpp"
 #include "detail/population.hpp"
 
 #include "starling/core/registry.hpp"
 
 #include <algorithm>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace starling::algorithms {
@@ -62,13 +64,20 @@ void Pso::optimize(Run& run) const {
 
     // Moves particle i one step; X and V are updated in place. The particle's 2 D random numbers
     // are drawn in one block, in the order the loop uses them (r1, r2 for coordinate 0, then
-    // coordinate 1, ...): the same numbers as drawing them one at a time, only cheaper.
+    // coordinate 1, ...): the same numbers as drawing them one at a time, only cheaper. The
+    // coordinates an encoding declares periodic (an angle spanning one turn) are pulled the
+    // short way round and wrapped instead of mirrored; the loop without them, the usual case, is
+    // compiled on its own (`Periodic` false) so that it stays straight-line code.
     std::vector<double> draws(std::size_t(2 * D));
     const double c1 = settings_.c1, c2 = settings_.c2;
     const double* lower = box.lower.data();
     const double* upper = box.upper.data();
     const double* limit = vmax.data();
-    auto move = [&](Eigen::Index i, double w) {
+    const std::vector<char> periodic =
+        detail::periodic_flags(std::size_t(D), run.encoding().periodic_coordinates());
+    const bool any_periodic = std::find(periodic.begin(), periodic.end(), 1) != periodic.end();
+    auto move = [&](Eigen::Index i, double w, auto with_periodic) {
+        constexpr bool Periodic = decltype(with_periodic)::value;
         rng.uniform(draws);
         const double* r = draws.data();
         double* x_i = X.col(i).data();
@@ -78,6 +87,17 @@ void Pso::optimize(Run& run) const {
         for (Eigen::Index d = 0; d < D; ++d) {
             const double r1 = r[2 * d], r2 = r[2 * d + 1];
             const double xd = x_i[d];
+            if constexpr (Periodic) {
+                if (periodic[std::size_t(d)]) {
+                    const double period = upper[d] - lower[d];
+                    double v = w * v_i[d] + c1 * r1 * detail::around(p_i[d] - xd, period) +
+                               c2 * r2 * detail::around(best[d] - xd, period);
+                    v = std::clamp(v, -limit[d], limit[d]);
+                    v_i[d] = v;
+                    x_i[d] = detail::wrapped(xd + v, lower[d], period);
+                    continue;
+                }
+            }
             double v = w * v_i[d] + c1 * r1 * (p_i[d] - xd) + c2 * r2 * (best[d] - xd);
             v = std::clamp(v, -limit[d], limit[d]);
             double x = xd + v;
@@ -89,12 +109,18 @@ void Pso::optimize(Run& run) const {
             x_i[d] = x;
         }
     };
+    auto step = [&](Eigen::Index i, double w) {
+        if (any_periodic)
+            move(i, w, std::true_type{});
+        else
+            move(i, w, std::false_type{});
+    };
 
     double w = settings_.inertia;
     while (!run.should_stop()) {
         if (settings_.asynchronous) {
             for (Eigen::Index i = 0; i < M && run.remaining_evaluations() > 0; ++i) {
-                move(i, w);
+                step(i, w);
                 const Fitness fi = run.evaluate_one(column(MatrixView(X), i));
                 if (fi < pf[std::size_t(i)]) {
                     pf[std::size_t(i)] = fi;
@@ -107,7 +133,7 @@ void Pso::optimize(Run& run) const {
             }
         } else {
             for (Eigen::Index i = 0; i < M; ++i)
-                move(i, w);
+                step(i, w);
             run.evaluate(X, f);
             for (Eigen::Index i = 0; i < M; ++i) {
                 if (f[std::size_t(i)] < pf[std::size_t(i)]) {

@@ -1,5 +1,6 @@
 #include "starling/algorithms/spso_plus.hpp"
 
+#include "detail/periodic.hpp"
 #include "detail/population.hpp"
 #include "detail/run_length.hpp"
 
@@ -27,17 +28,6 @@ bool improved_enough(const Fitness& now, const Fitness& reference, double tolera
     if (!(now < reference)) return false;
     if (now.tier != reference.tier || !reference.informative()) return true;
     return reference.value - now.value > tolerance * std::max(1.0, std::abs(reference.value));
-}
-
-// The shortest signed way from one angle to another on a circle of circumference `period`.
-double around(double delta, double period) {
-    return delta - period * std::round(delta / period);
-}
-
-// x brought back into [lower, lower + period] by whole periods (clamped too: rounding in the
-// subtraction can land a last bit outside).
-double wrapped(double x, double lower, double period) {
-    return std::clamp(x - period * std::floor((x - lower) / period), lower, lower + period);
 }
 
 }  // namespace
@@ -291,8 +281,7 @@ Swarm::Swarm(Run& run, const SpsoPlus::Settings& settings, SpsoPlus::Report& rep
         swarm_of_[std::size_t(i)] = i % K_;
         ++members_[std::size_t(i % K_)];
     }
-    for (const std::size_t d : run.encoding().periodic_coordinates())
-        if (d < periodic_.size()) periodic_[d] = 1;
+    periodic_ = detail::periodic_flags(periodic_.size(), run.encoding().periodic_coordinates());
 }
 
 void Swarm::initialize() {
@@ -395,11 +384,11 @@ void Swarm::move(Eigen::Index i) {
             global_topology ? (merged_ ? global_[d] : S_(d, swarm_of_[std::size_t(i)])) : P_(d, n);
         if (periodic_[std::size_t(d)]) {
             const double period = range_[d];
-            double v = w_ * V_(d, i) + c1_ * r1 * around(P_(d, i) - X_(d, i), period) +
-                       c2_ * r2 * around(social - X_(d, i), period);
+            double v = w_ * V_(d, i) + c1_ * r1 * detail::around(P_(d, i) - X_(d, i), period) +
+                       c2_ * r2 * detail::around(social - X_(d, i), period);
             v = std::clamp(v, -vmax_[d], vmax_[d]);
             V_(d, i) = v;
-            X_(d, i) = wrapped(X_(d, i) + v, box_.lower[d], period);
+            X_(d, i) = detail::wrapped(X_(d, i) + v, box_.lower[d], period);
             continue;
         }
         double v =
@@ -447,7 +436,7 @@ void Swarm::local_search() {
         if (run_.remaining_evaluations() == 0) return;
         for (Eigen::Index d = 0; d < D_; ++d) {
             const double x = global_[d] + step_ * range_[d] * rng_.normal();
-            candidate_[d] = periodic_[std::size_t(d)] ? wrapped(x, box_.lower[d], range_[d])
+            candidate_[d] = periodic_[std::size_t(d)] ? detail::wrapped(x, box_.lower[d], range_[d])
                                                       : std::clamp(x, box_.lower[d], box_.upper[d]);
         }
         Fitness fc;
@@ -586,7 +575,8 @@ void Swarm::polish_candidate() {
     step_shape_.noalias() = shape_ * z_;
     for (Eigen::Index d = 0; d < D_; ++d) {
         const double y = polish_x_[d] + sigma_ * step_shape_[d];
-        polish_y_[d] = periodic_[std::size_t(d)] ? wrapped(y, 0.0, 1.0) : std::clamp(y, 0.0, 1.0);
+        polish_y_[d] =
+            periodic_[std::size_t(d)] ? detail::wrapped(y, 0.0, 1.0) : std::clamp(y, 0.0, 1.0);
         candidate_[d] = box_.lower[d] + range_[d] * polish_y_[d];
     }
 }

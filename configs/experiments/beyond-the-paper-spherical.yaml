@@ -8,10 +8,9 @@
 # on the shifted sphere and the shifted ellipsoid (condition 1e6), unrotated and rotated, D = 10
 # and 30, 10000 x D evaluations, 10 runs, errors below 1e-8 counted as 0 (the CEC protocol).
 # Cartesian pso and spso-plus show what a PSO reaches in the same cell without a spherical map.
-# spso is the paper's loop, which clamps every coordinate (it does not wrap periodic ones);
-# spso-plus wraps periodic coordinates and runs as in beyond-the-paper-functions.yaml (one
+# spso is the paper's loop; it and spso-plus wrap the periodic coordinates round; spso-plus runs as in beyond-the-paper-functions.yaml (one
 # swarm, w from 0.9 to 0.2, constant c1 = c2 = 1.49618, its final (1+1)-CMA-ES polish).
-# About 3 min of one core:
+# About 3.5 min of one core:
 #   starling run configs/experiments/beyond-the-paper-spherical.yaml --threads 1 --out results/beyond-spherical
 #   starling stats results/beyond-spherical --table summary
 # and the runs at error < 1e-8 of each cell from runs.jsonl: docs/reproduction.md, "Beyond the
@@ -39,9 +38,12 @@ algorithms:
   - {name: spso-plus, label: spso-plus-chain, population: 50, encoding: spherical-chain, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}
   - {name: spso-plus, label: spso-plus-hyper, population: 50, encoding: hyperspherical, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}
   # New, in spso: decoupled (chain_length 1; block_size 2: polar pairs) and length to-box-edge.
-  # spso clamps every coordinate, so the azimuth stays the interval of two turns.
+  # With the azimuth of two turns (clamped), as spso ran before it read periodic_coordinates():
   - {name: spso, label: spso-chain-new, population: 50, encoding: {name: spherical-chain, chain_length: 1, length: to-box-edge}, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
   - {name: spso, label: spso-hyper-new, population: 50, encoding: {name: hyperspherical, block_size: 2, length: to-box-edge}, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  # And with the periodic azimuth, which spso (pso.cpp) now wraps round too:
+  - {name: spso, label: spso-chain-periodic, population: 50, encoding: {name: spherical-chain, chain_length: 1, azimuth: periodic, length: to-box-edge}, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
+  - {name: spso, label: spso-hyper-periodic, population: 50, encoding: {name: hyperspherical, block_size: 2, azimuth: periodic, length: to-box-edge}, w: 0.7298, w_damping: 1.0, c1: 1.49618, c2: 1.49618}
   # New, in spso-plus: the same and a periodic azimuth, which spso-plus wraps round.
   - {name: spso-plus, label: spso-plus-chain-new, population: 50, encoding: {name: spherical-chain, chain_length: 1, azimuth: periodic, length: to-box-edge}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}
   - {name: spso-plus, label: spso-plus-hyper-new, population: 50, encoding: {name: hyperspherical, block_size: 2, azimuth: periodic, length: to-box-edge}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618}

@@ -384,3 +384,50 @@ TEST_CASE(
         CHECK(best(old_chain) > 1e-4);
     }
 }
+
+TEST_CASE(
+    "spso (the paper's PSO) wraps periodic coordinates: with the decoupled periodic chain it "
+    "reaches the optimum, and the wrap is what it runs",
+    "[algorithms][spherical]") {
+    // The sphere of the test above; the settings of beyond-the-paper-spherical.yaml's spso rows.
+    algorithms::Pso::Settings s;
+    s.population = 50;
+    s.inertia = 0.7298;
+    s.inertia_damping = 1.0;
+    s.c1 = s.c2 = 1.49618;
+    Vector optimum(10);
+    for (Eigen::Index i = 0; i < 10; ++i)
+        optimum[i] = (i / 2) % 2 == 0 ? -4.0 : 4.0;
+    const AnyProblem problem = ShiftedSphere(10, optimum);
+    auto chain = [&](bool periodic) {
+        ParameterSet p = default_parameters(test_registry().encoding("spherical-chain").info);
+        p.set("chain_length", std::int64_t(1));
+        p.set("length", std::string("to-box-edge"));
+        if (periodic)
+            p.set("azimuth", std::string("periodic"));
+        else
+            p.set("azimuth_limit", 3.141592653589793);  // the same one turn, as an interval
+        return make_encoding(test_registry(), "spherical-chain", p, problem);
+    };
+    const AnyEncoding periodic = chain(true), interval = chain(false);
+    REQUIRE(periodic.periodic_coordinates().size() == 5);
+    REQUIRE(interval.periodic_coordinates().empty());
+    // Both decode a genotype alike over the same box: only the optimizer's treatment of the
+    // azimuth differs.
+    REQUIRE(periodic.genotype_bounds().lower.isApprox(interval.genotype_bounds().lower));
+    std::size_t solved = 0, same_search = 0;
+    for (const std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
+        INFO("seed " << seed);
+        // check_bounds: every genotype the swarm asks for, wrapped or not, is in the box.
+        auto run_with = [&](const AnyEncoding& e) {
+            Run run(problem, e, evaluations(20000), seed, {}, RunOptions{.check_bounds = true});
+            algorithms::Pso(s).optimize(run);
+            return run.best();
+        };
+        const Fitness wrapped = run_with(periodic), clamped = run_with(interval);
+        solved += wrapped.value < 1e-8;
+        same_search += wrapped.value == clamped.value;
+    }
+    CHECK(solved == 5);
+    CHECK(same_search < 5);  // were the azimuths clamped, the two runs would be the same
+}
