@@ -7,6 +7,7 @@ function(starling_add_benchmark)
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE benchmark::benchmark starling_warnings ${ARG_LIBRARIES})
+  target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/bench)
   target_compile_definitions(${ARG_NAME} PRIVATE
     STARLING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STARLING_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

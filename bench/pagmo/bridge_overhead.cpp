@@ -13,6 +13,8 @@
 //
 //   build/release/bench/pagmo_bridge_overhead [--benchmark_repetitions=5]
 
+#include "support/bench_data.hpp"
+
 #include "starling/pagmo/isa_guard.hpp"
 
 #include "starling/core/encodings/register.hpp"
@@ -41,13 +43,11 @@ using namespace starling;
 
 namespace {
 
+using bench::have_shared_dem;
+using bench::source_scenario;
+
 constexpr unsigned particles = 500;
 constexpr unsigned generations = 200;
-
-bool have_shared_dem() {
-    return std::filesystem::exists(std::filesystem::path(STARLING_SHARED_DIR) /
-                                   "data/ChrismasTerrain.tif");
-}
 
 const Registry& registry() {
     static const Registry built = [] {
@@ -61,8 +61,7 @@ const Registry& registry() {
 
 const AnyProblem& christmas_ref() {
     static const AnyProblem problem = path_planning::make_uav_path_problem(
-        std::filesystem::path(STARLING_SOURCE_DIR) / "configs/scenarios/christmas-ref.yaml",
-        path_planning::CostMode::reference);
+        source_scenario("christmas-ref"), path_planning::CostMode::reference);
     return problem;
 }
 

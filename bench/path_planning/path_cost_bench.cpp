@@ -9,6 +9,8 @@
 // and every genotype it evaluates is recorded (iterations 0, 20, ..., 200), so the mix of
 // infeasible early paths and converged late ones is the one a run sees.
 
+#include "support/bench_data.hpp"
+
 #include "starling/algorithms/pso.hpp"
 #include "starling/core/encodings/register.hpp"
 #include "starling/core/registry.hpp"
@@ -25,13 +27,11 @@ using namespace starling::path_planning;
 
 namespace {
 
+using bench::have_shared_dem;
+using bench::source_scenario;
+
 std::filesystem::path scenario(const std::string& name) {
     return std::filesystem::path(STARLING_SOURCE_DIR) / "configs/scenarios" / (name + ".yaml");
-}
-
-bool have_shared_dem() {
-    return std::filesystem::exists(std::filesystem::path(STARLING_SHARED_DIR) /
-                                   "data/ChrismasTerrain.tif");
 }
 
 struct Setup {

@@ -13,6 +13,8 @@
 //
 // With repetitions, the ratios use the medians.
 
+#include "support/bench_data.hpp"
+
 #include "starling/algorithms/register.hpp"
 #include "starling/core/encodings/register.hpp"
 #include "starling/core/registry.hpp"
@@ -37,14 +39,8 @@ using namespace starling::path_planning;
 
 namespace {
 
-std::filesystem::path source_scenario(const std::string& name) {
-    return std::filesystem::path(STARLING_SOURCE_DIR) / "configs/scenarios" / (name + ".yaml");
-}
-
-bool have_shared_dem() {
-    return std::filesystem::exists(std::filesystem::path(STARLING_SHARED_DIR) /
-                                   "data/ChrismasTerrain.tif");
-}
+using bench::have_shared_dem;
+using bench::source_scenario;
 
 const Registry& registry() {
     static const Registry built = [] {
