@@ -27,6 +27,8 @@ class SimulatedBinaryCrossover {
   public:
     explicit SimulatedBinaryCrossover(std::size_t dimension)
         : coordinate_(dimension),
+          sum_(dimension),
+          gap_(dimension),
           u_(dimension),
           swap_(dimension),
           base_(2 * dimension),
@@ -44,6 +46,8 @@ class SimulatedBinaryCrossover {
             const double u = rng.uniform();
             if (gap <= 1e-14 * std::max(1.0, hi - lo)) continue;
             coordinate_[crossed] = d;
+            sum_[crossed] = a + b;
+            gap_[crossed] = gap;
             u_[crossed] = u;
             swap_[crossed] = rng.uniform() < 0.5;
             // The spread factors beta of the lower and the upper child.
@@ -69,11 +73,8 @@ class SimulatedBinaryCrossover {
         for (std::size_t k = 0; k < crossed; ++k) {
             const Eigen::Index d = coordinate_[k];
             const double lo = box.lower[d], hi = box.upper[d];
-            const double a = std::min(y1[d], y2[d]);
-            const double b = std::max(y1[d], y2[d]);
-            const double gap = b - a;
-            double c1 = std::clamp(0.5 * ((a + b) - power[2 * k] * gap), lo, hi);
-            double c2 = std::clamp(0.5 * ((a + b) + power[2 * k + 1] * gap), lo, hi);
+            double c1 = std::clamp(0.5 * (sum_[k] - power[2 * k] * gap_[k]), lo, hi);
+            double c2 = std::clamp(0.5 * (sum_[k] + power[2 * k + 1] * gap_[k]), lo, hi);
             if (swap_[k]) std::swap(c1, c2);
             y1[d] = c1;
             y2[d] = c2;
@@ -82,8 +83,8 @@ class SimulatedBinaryCrossover {
 
   private:
     std::vector<Eigen::Index> coordinate_;  // the crossed coordinates, in order
-    std::vector<double> u_;
-    std::vector<bool> swap_;
+    std::vector<double> sum_, gap_, u_;     // the parents' a + b and b - a, the spread's draw
+    std::vector<char> swap_;
     std::vector<double> base_, exponent_, power_;  // two per crossed coordinate
 };
 

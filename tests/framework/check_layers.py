@@ -8,6 +8,8 @@ import pathlib
 import re
 import sys
 
+from source_checks import finish, source_files
+
 root = pathlib.Path(sys.argv[1])
 include = re.compile(r'^\s*#\s*include\s+[<"](starling/[^">]+)[">]', re.M)
 
@@ -32,17 +34,9 @@ forbidden["problems"].append("starling/algorithms/")
 wrong = []
 checked = 0
 for folder, prefixes in forbidden.items():
-    for path in sorted((root / folder).rglob("*")):
-        if path.suffix not in (".hpp", ".cpp", ".in"):
-            continue
+    for path in source_files(root, folder, (".hpp", ".cpp", ".in")):
         checked += 1
         for name in include.findall(path.read_text(errors="replace")):
             if any(name.startswith(p) for p in prefixes):
                 wrong.append(f"{path.relative_to(root)}: includes {name}")
-if checked < 50:
-    print(f"only {checked} files found under {root}: wrong source folder?")
-    sys.exit(2)
-for line in wrong:
-    print(line)
-print(f"{checked} files checked, {len(wrong)} includes against the layers")
-sys.exit(1 if wrong else 0)
+finish(wrong, checked, 50, root, "includes against the layers")

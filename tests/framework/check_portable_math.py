@@ -13,6 +13,8 @@ import pathlib
 import re
 import sys
 
+from source_checks import finish, source_files
+
 root = pathlib.Path(sys.argv[1])
 FOLDERS = ["framework/src/core", "algorithms/src", "problems/src",
            "plugins/path_planning/src/cost", "plugins/path_planning/src/problem",
@@ -21,9 +23,7 @@ CALL = re.compile(r"\bstd::(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|
                   r"log|log2|log10|log1p|pow|cbrt|sincos)\s*\(")
 wrong, checked = [], 0
 for folder in FOLDERS:
-    for path in sorted((root / folder).rglob("*")):
-        if path.suffix not in (".cpp", ".hpp"):
-            continue
+    for path in source_files(root, folder, (".cpp", ".hpp")):
         checked += 1
         for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
             code = line.split("//", 1)[0]
@@ -32,10 +32,4 @@ for folder in FOLDERS:
                 wrong.append(f"{path.relative_to(root)}:{number}: std::{match.group(1)}: "
                              f"use starling::vector_math::{match.group(1)} (the same bits on "
                              f"every machine)")
-if checked < 20:
-    print(f"only {checked} files found under {root}: wrong source folder?")
-    sys.exit(2)
-for line in wrong:
-    print(line)
-print(f"{checked} files checked, {len(wrong)} calls of glibc's varying functions")
-sys.exit(1 if wrong else 0)
+finish(wrong, checked, 20, root, "calls of glibc's varying functions")

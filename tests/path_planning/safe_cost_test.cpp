@@ -5,6 +5,7 @@
 
 #include "starling/core/random.hpp"
 #include "starling/core/vector_math.hpp"
+#include "starling/path_planning/cost/angles.hpp"
 #include "starling/path_planning/cost/paper_terms.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
 
@@ -154,14 +155,15 @@ TEST_CASE("smoothness adds turning angles and changes of climb angle, in degrees
     CHECK(cost_of(m, {500.0, 500.0, 200.0}).terms[3] == Approx(climb));
 }
 
-TEST_CASE("the smoothness threshold test agrees with the arc tangent wherever it decides",
-          "[path_planning][safe]") {
-    using Angle = SmoothnessTerm::Angle;
+TEST_CASE("the angle threshold test agrees with the arc tangent wherever it decides",
+          "[path_planning][safe][reference]") {
+    // angles.hpp's AngleThreshold: both cost modes' smoothness terms skip the arc tangent of
+    // the angles it finds clearly under their threshold (45 degrees in reference mode).
     constexpr double degrees = 180.0 / 3.14159265358979323846;
     Random random(45);
     for (const double threshold : {45.0, 30.0, 90.0, 135.0, 1.0, 179.0}) {
         INFO("threshold " << threshold);
-        const double c = std::cos(threshold / degrees), s = std::sin(threshold / degrees);
+        const AngleThreshold test(threshold);
         std::size_t decided = 0, close_calls = 0;
         for (int trial = 0; trial < 20000; ++trial) {
             // Random angles, and angles within 1e-15 .. 1e-6 radians of the threshold; lengths
@@ -175,21 +177,28 @@ TEST_CASE("the smoothness threshold test agrees with the arc tangent wherever it
             const double ax = la * std::cos(theta), ay = la * std::sin(theta);
             const double bx = lb * std::cos(theta + phi), by = lb * std::sin(theta + phi);
             const double cross = std::abs(ax * by - ay * bx), dot = ax * bx + ay * by;
-            const bool exact = degrees * vector_math::atan2(cross, dot) > threshold;
-            const Angle verdict = SmoothnessTerm::compare(cross, dot, c, s);
-            if (verdict == Angle::close_call) {
+            const bool exact = atan2d(cross, dot) > threshold;
+            const AngleVerdict verdict = test.compare(cross, dot);
+            if (verdict == AngleVerdict::close_call) {
                 ++close_calls;
                 continue;
             }
             ++decided;
-            REQUIRE((verdict == Angle::above) == exact);
+            REQUIRE((verdict == AngleVerdict::above) == exact);
         }
         CHECK(decided > 10000);  // every random angle, and the near ones farther than 1e-10
         CHECK(close_calls > 1000);
     }
-    // Outside (0, 180) degrees the term passes c = s = 0: every angle goes to the arc tangent.
-    CHECK(SmoothnessTerm::compare(1.0, 0.0, 0.0, 0.0) == Angle::close_call);
-    CHECK(SmoothnessTerm::compare(std::nan(""), 1.0, 0.7, 0.7) == Angle::close_call);
+    // A change of climb is the angle between the segments' (length, rise) directions.
+    const AngleThreshold forty_five(45.0);
+    CHECK(compare_climbs(forty_five, 1.0, 0.0, 1.0, 2.0) == AngleVerdict::above);   // 0 to 63.4
+    CHECK(compare_climbs(forty_five, 1.0, 0.5, 1.0, -0.2) == AngleVerdict::below);  // 26.6 to -11.3
+    CHECK(compare_climbs(forty_five, 0.0, 0.0, 1.0, 0.5) ==
+          AngleVerdict::below);  // (0, 0) is (1, 0)
+    // Outside (0, 180) degrees, and for NaN, every angle goes to the arc tangent.
+    CHECK(AngleThreshold(180.0).compare(1.0, -1.0) == AngleVerdict::close_call);
+    CHECK(AngleThreshold(0.0).compare(1.0, 0.0) == AngleVerdict::close_call);
+    CHECK(forty_five.compare(std::nan(""), 1.0) == AngleVerdict::close_call);
 }
 
 TEST_CASE("the cylinder clearance is the distance to the solid cylinder", "[path_planning][safe]") {

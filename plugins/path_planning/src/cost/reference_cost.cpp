@@ -14,20 +14,9 @@ namespace starling::path_planning {
 namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
-// A 45 degree test decided from cross and dot products is trusted only when they differ by more
-// than this (relative); closer calls compute the angles as the public code does.
-constexpr double too_close_to_call = 1e-10;
-
-// Is the angle between two plane vectors, given as |cross| >= 0 and dot, above 45 degrees?
-// Exactly when |cross| > dot; when the two are too close to call, the angles must be computed as
-// the public code does, and decide.
-enum class Verdict { below, above, close_call };
-inline Verdict above_45_degrees(double cross, double dot) {
-    const double gap = cross - dot;
-    if (std::abs(gap) > too_close_to_call * (cross + std::abs(dot)))
-        return gap > 0.0 ? Verdict::above : Verdict::below;
-    return Verdict::close_call;
-}
+// The public code's threshold for turns and changes of climb (reference_cost_settings()), as
+// angle_test_ has it.
+constexpr double threshold_degrees = 45.0;
 
 // DistP2S.m: distance from point (cx, cy) to the segment a-b, in the public code's arithmetic.
 inline double distance_to_segment(double cx, double cy, double ax, double ay, double bx, double by,
@@ -145,7 +134,7 @@ double ReferenceCost::smoothness_cost() const {
         if (dx[s] != 0.0 || dy[s] != 0.0) last = int(s);
         next_nonzero_[s] = last;
     }
-    // The public code's thresholds are 45 degrees for both (reference_cost_settings()). First
+    // The public code's thresholds are 45 degrees for both (threshold_degrees). First
     // the angles that count (or may count) and their arc tangents' arguments, then the arc
     // tangents in two calls, then the sum in the public code's order.
     std::size_t turns = 0, climbs = 0;
@@ -162,29 +151,20 @@ double ReferenceCost::smoothness_cost() const {
         // Turning angle atan2d(|seg1 x seg2|, seg1 . seg2), 0 when either is the zero vector.
         const double cross = std::abs(ax * by - ay * bx);
         const double dot = ax * bx + ay * by;
-        const Verdict turn = above_45_degrees(cross, dot);
-        turn_[v] = turn == Verdict::below   ? Angle::ignored
-                   : turn == Verdict::above ? Angle::counted
-                                            : Angle::close_call;
-        if (turn != Verdict::below) {
+        turn_[v] = angle_test_.compare(cross, dot);
+        if (turn_[v] != AngleVerdict::below) {
             turn_y_[turns] = cross;
             turn_x_[turns] = dot;
             ++turns;
         }
 
         // Climb angles: vertical differences of the actual points over the (possibly
-        // substituted) horizontal lengths. Their difference exceeds 45 degrees exactly when the
-        // angle between the vectors (length, rise) does; atan2(0, 0) = 0 reads as (1, 0).
+        // substituted) horizontal lengths; their change is the angle between the segments'
+        // (length, rise) directions.
         const double rise1 = z[v] - z[v - 1];
         const double rise2 = z[v + 1] - z[v];
-        const double u = (al == 0.0 && rise1 == 0.0) ? 1.0 : al;
-        const double w = (bl == 0.0 && rise2 == 0.0) ? 1.0 : bl;
-        const Verdict climb =
-            above_45_degrees(std::abs(u * rise2 - rise1 * w), u * w + rise1 * rise2);
-        climb_[v] = climb == Verdict::below   ? Angle::ignored
-                    : climb == Verdict::above ? Angle::counted
-                                              : Angle::close_call;
-        if (climb != Verdict::below) {
+        climb_[v] = compare_climbs(angle_test_, al, rise1, bl, rise2);
+        if (climb_[v] != AngleVerdict::below) {
             climb_y_[climbs] = rise2;
             climb_x_[climbs] = bl;
             climb_y_[climbs + 1] = rise1;
@@ -199,15 +179,15 @@ double ReferenceCost::smoothness_cost() const {
     double cost = 0.0;
     std::size_t t = 0, c = 0;
     for (std::size_t v = 1; v + 1 < points; ++v) {
-        if (turn_[v] != Angle::ignored) {
+        if (turn_[v] != AngleVerdict::below) {
             const double turning = degrees_per_radian * turn_angle_[t++];
-            if (turn_[v] == Angle::counted || turning > 45.0) cost += turning;
+            if (turn_[v] == AngleVerdict::above || turning > threshold_degrees) cost += turning;
         }
-        if (climb_[v] != Angle::ignored) {
+        if (climb_[v] != AngleVerdict::below) {
             const double change = std::abs(degrees_per_radian * climb_angle_[c] -
                                            degrees_per_radian * climb_angle_[c + 1]);
             c += 2;
-            if (climb_[v] == Angle::counted || change > 45.0) cost += change;
+            if (climb_[v] == AngleVerdict::above || change > threshold_degrees) cost += change;
         }
     }
     return cost;

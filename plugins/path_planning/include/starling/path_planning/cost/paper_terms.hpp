@@ -3,6 +3,7 @@
 // path geometry. Every safe cost starts with them, in this order: F1 length, F2 threats,
 // F3 altitude, F4 smoothness. docs/cost-model.md justifies each choice.
 
+#include "starling/path_planning/cost/angles.hpp"
 #include "starling/path_planning/cost/path_cost_term.hpp"
 #include "starling/path_planning/cost/threat_grid.hpp"
 #include "starling/path_planning/scenario/path_model.hpp"
@@ -76,23 +77,16 @@ class SmoothnessTerm final : public CopyablePathCostTerm<SmoothnessTerm> {
     explicit SmoothnessTerm(const PathModel& model);
     TermValue evaluate(const PathGeometry& path, bool stop_early, double& violation) const override;
 
-    // Is the angle between two vectors, given as |cross| >= 0 and dot, above a threshold whose
-    // cosine and sine are c and s? Decided from cross and dot alone when they are clear of it by
-    // far more than rounding; the close calls (and thresholds outside (0, 180) degrees, where
-    // c = s = 0) are left to the arc tangent, as the term was defined.
-    enum class Angle : unsigned char { below, above, close_call };
-    static Angle compare(double cross, double dot, double c, double s);
-
   private:
     double turn_weight_, climb_weight_, turn_threshold_, climb_threshold_;
-    double turn_cos_ = 0.0, turn_sin_ = 0.0, climb_cos_ = 0.0, climb_sin_ = 0.0;
+    AngleThreshold turn_test_, climb_test_;
     // Scratch of one cost object (terms are cloned per thread): the arguments and results of
     // the two batches of arc tangents, and which angles need them; sized at the first
     // evaluation.
     mutable std::vector<double> rise_, climb_, cross_, dot_, turn_, climb_y_, climb_x_,
         climb_angle_;
     mutable std::vector<std::size_t> turn_vertex_, climb_segment_;
-    mutable std::vector<Angle> turn_verdict_, climb_verdict_;
+    mutable std::vector<AngleVerdict> turn_verdict_, climb_verdict_;
     mutable std::vector<unsigned char> climb_needed_;
 };
 

@@ -11,6 +11,7 @@
 // made on cross and dot products; an angle is computed only when it is added to the cost (or
 // when the test is too close to call, so the decision is the public code's).
 
+#include "starling/path_planning/cost/angles.hpp"
 #include "starling/path_planning/cost/cost_model.hpp"
 #include "starling/path_planning/cost/path_geometry.hpp"
 #include "starling/path_planning/cost/threat_grid.hpp"
@@ -77,10 +78,10 @@ class ReferenceCost final : public CostModel {
     // Per segment: the nearest segment with a horizontal extent at or before / at or after it.
     mutable std::vector<int> previous_nonzero_, next_nonzero_;
     // The smoothness term's arc tangents, gathered to be taken in two calls on the vector
-    // units: per interior point, whether its turn and its climb count (Angle), and the
-    // arguments and results (one for a turn, two for a climb).
-    enum class Angle : unsigned char { ignored, counted, close_call };
-    mutable std::vector<Angle> turn_, climb_;
+    // units: per interior point, whether its turn and its climb count, and the arguments and
+    // results (one for a turn, two for a climb).
+    AngleThreshold angle_test_{45.0};  // the public code's threshold for turns and climbs
+    mutable std::vector<AngleVerdict> turn_, climb_;
     mutable std::vector<double> turn_y_, turn_x_, turn_angle_, climb_y_, climb_x_, climb_angle_;
     mutable CostBreakdown scratch_;  // evaluate_constrained's
 };
