@@ -9,6 +9,9 @@ set(STARLING_SHARED_DIR "${_default_shared}" CACHE PATH "the shared data folder"
 
 add_library(starling_catch_main OBJECT support/catch_main.cpp)
 target_link_libraries(starling_catch_main PUBLIC Catch2::Catch2)
+# Catch2's runner is the slowest file of the build (110 s under the sanitizers at -O2 -g on a
+# 2-core machine, 38 s at -O0) and nothing in it is worth optimising or debugging.
+target_compile_options(starling_catch_main PRIVATE -O0 -g0)
 
 # starling_add_test(NAME <name> SOURCES <files...> LIBRARIES <targets...>)
 function(starling_add_test)
