@@ -70,8 +70,11 @@ void Qpso::optimize(Run& run) const {
                 const double attractor = a * P(d, i) + (1.0 - a) * global[d];
                 const double spread =
                     beta * std::abs(mbest[d] - X(d, i)) * -logarithms[std::size_t(d)];
+                // attractor - spread is attractor + (-spread) to the bit (IEEE 754): choosing the
+                // sign first leaves no branch on a coin flip, which the processor mispredicts
+                // half the time.
                 const double x =
-                    draws[std::size_t(3 * d + 2)] < 0.5 ? attractor + spread : attractor - spread;
+                    attractor + (draws[std::size_t(3 * d + 2)] < 0.5 ? spread : -spread);
                 X(d, i) = std::clamp(x, box.lower[d], box.upper[d]);
             }
         }

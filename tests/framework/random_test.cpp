@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -52,6 +53,43 @@ TEST_CASE("uniform(span) draws the same numbers as uniform() called that often",
     // Interleaving stays in step.
     CHECK(one.next_u64() == bulk.next_u64());
     CHECK(one.normal() == bulk.normal());
+}
+
+TEST_CASE("to_unit over a block gives the one-word conversion's bits, edge words included",
+          "[random]") {
+    // The block conversion builds the double from the word's bits (no integer conversion
+    // instruction): the words where that could go wrong are the extremes of the 53 bits kept,
+    // of their high 21 and low 32, and the 11 bits dropped.
+    std::vector<std::uint64_t> words = {0ULL,
+                                        ~0ULL,
+                                        1ULL << 11,
+                                        (1ULL << 11) - 1,
+                                        1ULL << 63,
+                                        (1ULL << 63) - 1,
+                                        0xFFFFFFFFULL << 11,
+                                        0x100000000ULL << 11,
+                                        0x1FFFFFULL << 43,
+                                        0xFFFFFFFFFFFFF800ULL,
+                                        0x8000000000000800ULL};
+    Mt19937_64 engine(9);
+    for (int k = 0; k < 4000; ++k)
+        words.push_back(engine());
+    for (std::size_t tail = 0; tail < 9; ++tail) {  // every remainder of the vector widths
+        const std::span<const std::uint64_t> some(words.data(), words.size() - tail);
+        std::vector<double> out(some.size(), -1.0);
+        Random::to_unit(some, out);
+        std::size_t mismatches = 0;
+        for (std::size_t i = 0; i < some.size(); ++i)
+            mismatches += std::bit_cast<std::uint64_t>(out[i]) !=
+                          std::bit_cast<std::uint64_t>(Random::to_unit(some[i]));
+        INFO("block of " << some.size());
+        CHECK(mismatches == 0);
+    }
+    std::vector<double> edges(3);
+    Random::to_unit(std::vector<std::uint64_t>{0ULL, ~0ULL, 1ULL << 63}, edges);
+    CHECK(edges[0] == 0.0);
+    CHECK(edges[1] == 1.0 - 0x1p-53);
+    CHECK(edges[2] == 0.5);
 }
 
 TEST_CASE("uniform draws stay in their interval and are not constant", "[random]") {

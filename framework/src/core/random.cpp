@@ -2,6 +2,7 @@
 #include "starling/core/vector_math.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -59,32 +60,49 @@ STARLING_VECTOR_CLONES void Mt19937_64::refill() {
     next_ = 0;
 }
 
+std::span<const std::uint64_t> Mt19937_64::take(std::size_t n) {
+    if (next_ == state_size) refill();
+    const std::size_t count = std::min(n, state_size - next_);
+    const std::span<const std::uint64_t> words(output_.data() + next_, count);
+    next_ += count;
+    return words;
+}
+
 void Mt19937_64::generate(std::span<std::uint64_t> out) {
-    std::size_t done = 0;
-    while (done < out.size()) {
-        if (next_ == state_size) refill();
-        const std::size_t take = std::min(out.size() - done, state_size - next_);
-        std::copy_n(output_.data() + next_, take, out.data() + done);
-        next_ += take;
-        done += take;
+    for (std::size_t done = 0; done < out.size();) {
+        const auto words = take(out.size() - done);
+        std::copy(words.begin(), words.end(), out.data() + done);
+        done += words.size();
     }
 }
 
 namespace {
+// Random::to_unit over a block: double(word >> 11) * 2^-53, bit for bit. x86-64 has no vector
+// conversion from 64-bit integers before AVX-512, so the 53-bit integer is split into its high
+// 21 and low 32 bits, each written into the mantissa of a double with a fixed exponent (2^84
+// and 2^52) and the exponent's value subtracted: both steps are exact, and so is the sum, the
+// integer itself (below 2^53); the scaling by 2^-53 is exact too. The loop vectorises.
 STARLING_VECTOR_CLONES void to_unit_block(const std::uint64_t* words, double* out, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i)
-        out[i] = Random::to_unit(words[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t bits53 = words[i] >> 11;
+        const double high = std::bit_cast<double>((bits53 >> 32) | 0x4530000000000000ULL) - 0x1p84;
+        const double low =
+            std::bit_cast<double>((bits53 & 0xFFFFFFFFULL) | 0x4330000000000000ULL) - 0x1p52;
+        out[i] = (high + low) * 0x1.0p-53;
+    }
 }
 }  // namespace
 
+void Random::to_unit(std::span<const std::uint64_t> words, std::span<double> out) {
+    to_unit_block(words.data(), out.data(), std::min(words.size(), out.size()));
+}
+
 void Random::uniform(std::span<double> out) {
-    // Words in blocks on the stack, converted in a loop that vectorises.
-    constexpr std::size_t block = 64;
-    std::uint64_t words[block];
-    for (std::size_t done = 0; done < out.size(); done += block) {
-        const std::size_t n = std::min(block, out.size() - done);
-        engine_.generate(std::span<std::uint64_t>(words, n));
-        to_unit_block(words, out.data() + done, n);
+    // Converted straight from the engine's block of outputs, in a loop that vectorises.
+    for (std::size_t done = 0; done < out.size();) {
+        const auto words = engine_.take(out.size() - done);
+        to_unit_block(words.data(), out.data() + done, words.size());
+        done += words.size();
     }
 }
 

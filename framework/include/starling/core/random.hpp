@@ -31,6 +31,9 @@ class Mt19937_64 {
     }
     // The next out.size() outputs, in order: the same as calling operator() that often.
     void generate(std::span<std::uint64_t> out);
+    // The next outputs, at most n and at least one, read in place from the current block (no
+    // copy): the same as calling operator() that often.
+    std::span<const std::uint64_t> take(std::size_t n);
 
   private:
     void refill();  // twists the state and tempers the whole block into output_
@@ -66,6 +69,8 @@ class Random {
     static double to_unit(std::uint64_t word) {
         return static_cast<double>(word >> 11) * 0x1.0p-53;
     }
+    // to_unit of each word (out.size() == words.size()), the same bits, on the vector units.
+    static void to_unit(std::span<const std::uint64_t> words, std::span<double> out);
 
   private:
     Mt19937_64 engine_;

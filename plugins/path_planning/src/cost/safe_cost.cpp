@@ -69,6 +69,14 @@ void SafeCost::load_altitudes() const {
     path_.z[last] = goal_altitude_;
 }
 
+void SafeCost::load_altitudes_for(const PathCostTerm& term, bool& loaded) const {
+    // The terms of the plane go first while the DEM lines asked for in load_plane arrive: in
+    // the paper's order the threats come before the altitude term.
+    if (loaded || !term.reads_altitudes()) return;
+    load_altitudes();
+    loaded = true;
+}
+
 double SafeCost::weighted_sum(bool relaxed) const {
     // In the terms' order, whatever order they were evaluated in: the sum is the same bits as
     // the paper's b1 F1 + b2 F2 + b3 F3 + b4 F4.
@@ -82,9 +90,10 @@ double SafeCost::evaluate(std::span<const double> x) const {
     if (!load_plane(x)) return infinity;
     for (const Slot& s : slots_)
         if (!s.term->screen(path_)) return infinity;
-    load_altitudes();
+    bool altitudes = false;
     double violation = 0.0;
     for (std::size_t i : order_) {
+        load_altitudes_for(*slots_[i].term, altitudes);
         values_[i] = slots_[i].term->evaluate(path_, true, violation);
         if (values_[i].value == infinity) return infinity;
     }
@@ -99,10 +108,11 @@ void SafeCost::evaluate(std::span<const double> x, CostBreakdown& b) const {
         b.feasible = false;
         return;
     }
-    load_altitudes();
+    bool altitudes = false;
     double violation = 0.0;
     bool feasible = true;
     for (std::size_t i : order_) {
+        load_altitudes_for(*slots_[i].term, altitudes);
         values_[i] = slots_[i].term->evaluate(path_, false, violation);
         feasible = feasible && values_[i].value < infinity;
     }

@@ -37,6 +37,8 @@ ThreatTerm::ThreatTerm(const PathModel& m) : danger_distance_(m.danger_distance)
     for (const Threat& t : m.threats)
         zones_.push_back({t.x, t.y, t.radius, t.radius + m.drone_size,
                           t.radius + m.drone_size + m.danger_distance, t.top.value_or(infinity)});
+    for (const Zone& z : zones_)
+        any_top_ = any_top_ || z.top != infinity;
     if (!m.threat_index) return;
     std::vector<double> x, y, reach;
     for (const Zone& z : zones_) {
@@ -91,7 +93,7 @@ TermValue ThreatTerm::evaluate(const PathGeometry& path, bool stop_early, double
         if (far(t, path.box[s])) return false;
         const double ax = path.x[s], ay = path.y[s], bx = path.x[s + 1], by = path.y[s + 1];
         double d;
-        if (std::max(path.z[s], path.z[s + 1]) <= t.top) {
+        if (t.top == infinity || std::max(path.z[s], path.z[s + 1]) <= t.top) {
             d = horizontal_distance_to_segment(t.x, t.y, ax, ay, bx, by, path.horizontal[s]);
         } else {
             const double a[3] = {ax, ay, path.z[s]}, b[3] = {bx, by, path.z[s + 1]};

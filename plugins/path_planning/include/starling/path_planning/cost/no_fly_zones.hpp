@@ -23,6 +23,7 @@ class NoFlyZonesTerm final : public CopyablePathCostTerm<NoFlyZonesTerm> {
     NoFlyZonesTerm(std::vector<Polygon> polygons, double margin);
 
     bool hard() const override { return true; }
+    bool reads_altitudes() const override { return false; }  // zones are walls from the ground up
     TermValue evaluate(const PathGeometry& path, bool stop_early, double& violation) const override;
 
     // How far a segment a-b intrudes into polygon p: the length inside it plus the margin, or

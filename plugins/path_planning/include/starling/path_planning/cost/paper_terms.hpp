@@ -26,6 +26,8 @@ class ThreatTerm final : public CopyablePathCostTerm<ThreatTerm> {
   public:
     explicit ThreatTerm(const PathModel& model);
     bool hard() const override { return true; }
+    // Only a threat with a top is compared with the segments' altitudes.
+    bool reads_altitudes() const override { return any_top_; }
     TermValue evaluate(const PathGeometry& path, bool stop_early, double& violation) const override;
 
     // The least clearance between the segment a-b (x, y, absolute altitude) and the threat's
@@ -42,6 +44,7 @@ class ThreatTerm final : public CopyablePathCostTerm<ThreatTerm> {
     };
     std::vector<Zone> zones_;
     double danger_distance_;
+    bool any_top_ = false;
     detail::ThreatGrid grid_;  // empty with few threats, or when the model asks for the scan
 };
 

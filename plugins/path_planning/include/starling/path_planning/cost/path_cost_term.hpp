@@ -48,6 +48,11 @@ class PathCostTerm {
     // z): false when the path certainly breaks this term's constraint, so that an evaluation
     // without a breakdown ends before touching the DEM. Must agree with evaluate().
     virtual bool screen(const PathGeometry&) const { return true; }
+    // Does evaluate() read the absolute altitudes (path.z)? They cost a DEM lookup per waypoint,
+    // so a term that reads only the plane (x, y, the segments, agl) says false and is evaluated
+    // before they are loaded, while the DEM lines the cost asked for are on their way. Terms keep
+    // their order either way (their violations add up in it).
+    virtual bool reads_altitudes() const { return true; }
     // The term on a complete geometry. Adds to `violation` how far the path is from meeting this
     // term's constraint, in the mode's units (nothing when it is met). With stop_early the
     // caller needs only the verdict: a hard term may return +inf as soon as it knows, leaving

@@ -46,6 +46,8 @@ class SafeCost final : public CostModel {
     bool load_plane(std::span<const double> x) const;
     // Absolute altitudes from the bilinear ground, after load_plane.
     void load_altitudes() const;
+    // load_altitudes() before the first term that reads them (PathCostTerm::reads_altitudes).
+    void load_altitudes_for(const PathCostTerm& term, bool& loaded) const;
     double weighted_sum(bool relaxed) const;
 
     std::shared_ptr<const PathModel> model_;
