@@ -4,6 +4,7 @@
 #include "detail/population.hpp"
 #include "detail/run_length.hpp"
 
+#include "starling/core/error.hpp"
 #include "starling/core/registry.hpp"
 #include "starling/core/vector_math.hpp"
 
@@ -20,6 +21,13 @@ SpsoPlus::Topology parse_topology(const std::string& text) {
     if (text == "ring") return SpsoPlus::Topology::ring;
     if (text == "von-neumann") return SpsoPlus::Topology::von_neumann;
     return SpsoPlus::Topology::global;
+}
+
+// y mirrored at the faces of [0, 1] until it lies inside (a step past a face comes back in by
+// as much as it went out), clamped against rounding.
+double reflected_into_unit(double y) {
+    const double folded = y - 2.0 * std::floor(y / 2.0);  // in [0, 2): one period of the mirror
+    return std::clamp(folded <= 1.0 ? folded : 2.0 - folded, 0.0, 1.0);
 }
 
 // Did `now` improve on `reference` by more than the relative tolerance? Reaching a better tier
@@ -93,7 +101,11 @@ std::vector<ParameterSpec> SpsoPlus::parameters() {
                        "global best instead of the swarm (0 = never); the swarm's schedules "
                        "then run over the rest"),
         real_parameter("polish_step", 0.001, 1e-9, 1.0,
-                       "the polish's first step size, a fraction of each genotype range"),
+                       "the polish's first step size, a fraction of each range of polish_space"),
+        choice_parameter("polish_space", "genotype", {"genotype", "decision"},
+                         "where the polish searches: in the encoding's coordinates (genotype), "
+                         "or in the problem's (decision: each candidate reflected into the "
+                         "problem's box and encoded back; needs an encoding with encode())"),
     };
 }
 
@@ -139,7 +151,9 @@ SpsoPlus::Settings::Settings(const ParameterSet& p)
       local_search_step(p.real("local_search_step")),
       population_end(std::size_t(p.integer("population_end"))),
       polish(p.real("polish")),
-      polish_step(p.real("polish_step")) {}
+      polish_step(p.real("polish_step")),
+      polish_space(p.text("polish_space") == "decision" ? PolishSpace::decision
+                                                        : PolishSpace::genotype) {}
 
 namespace {
 
@@ -187,7 +201,8 @@ class Swarm {
     double swarm_fraction() const;
     double segment_fraction() const;
     void begin_polish();
-    // The candidate's genotype from the polish's coordinates (each genotype range scaled to 1).
+    // The candidate's genotype from the polish's coordinates (each range of the polish's space
+    // scaled to 1; in the decision space, encoded back).
     void polish_candidate();
     void update_polish_shape(bool success);
     void remove_particle(Eigen::Index i);
@@ -229,8 +244,15 @@ class Swarm {
     Vector archive_;  // the best of the swarms that restarts have left behind
     Fitness archive_f_ = Run::worst();
     // The polish: a (1+1)-CMA-ES (Igel, Suttorp & Hansen 2006) with the covariance held as a
-    // Cholesky factor A and its inverse (Suttorp, Hansen & Igel 2009), so each step is O(D^2)
-    // without a decomposition. Coordinates are scaled to the unit box.
+    // Cholesky factor A and its inverse (Suttorp, Hansen & Igel 2009), so each step is O(n^2)
+    // without a decomposition. Coordinates are scaled to the unit box of the polish's space: the
+    // genotype box (n = D), or the problem's box (polish_space: decision, n = its dimension).
+    const bool polish_in_decision_;
+    const Eigen::Index polish_n_;
+    Vector polish_lower_, polish_range_;
+    std::vector<char> polish_periodic_;  // the genotype's periodic coordinates; none in decision
+    Vector decision_;                    // polish_space decision: the candidate in the problem's
+                                         // coordinates, before it is encoded into candidate_
     bool polishing_ = false;
     Vector polish_x_;  // the parent, scaled
     double sigma_ = 0.0;
@@ -268,20 +290,46 @@ Swarm::Swarm(Run& run, const SpsoPlus::Settings& settings, SpsoPlus::Report& rep
       step_(settings.local_search_step),
       candidate_(D_),
       fresh_(D_, M_),
-      polish_x_(D_),
-      shape_(D_, D_),
-      shape_inverse_(D_, D_),
-      path_(D_),
-      z_(D_),
-      step_shape_(D_),
-      polish_y_(D_),
-      w_shape_(D_),
-      row_(D_) {
+      polish_in_decision_(settings.polish_space == SpsoPlus::PolishSpace::decision),
+      polish_n_(polish_in_decision_ ? Eigen::Index(run.problem().dimension()) : D_),
+      polish_x_(polish_n_),
+      shape_(polish_n_, polish_n_),
+      shape_inverse_(polish_n_, polish_n_),
+      path_(polish_n_),
+      z_(polish_n_),
+      step_shape_(polish_n_),
+      polish_y_(polish_n_),
+      w_shape_(polish_n_),
+      row_(polish_n_) {
     for (Eigen::Index i = 0; i < M_; ++i) {
         swarm_of_[std::size_t(i)] = i % K_;
         ++members_[std::size_t(i % K_)];
     }
     periodic_ = detail::periodic_flags(periodic_.size(), run.encoding().periodic_coordinates());
+    if (polish_in_decision_) {
+        const AnyEncoding& encoding = run.encoding();
+        if (!encoding.can_encode())
+            throw ConfigError(ConfigLocation{"", "polish_space"},
+                              "spso-plus: polish_space: decision encodes the polish's candidates "
+                              "back into genotypes, and encoding '" +
+                                  encoding.name() +
+                                  "' has no encode(); use polish_space: genotype");
+        const Bounds& decision_box = run.problem().bounds();
+        polish_lower_ = decision_box.lower;
+        polish_range_ = decision_box.upper - decision_box.lower;
+        if (!polish_range_.allFinite() || (polish_range_.array() <= 0.0).any())
+            throw ConfigError(ConfigLocation{"", "polish_space"},
+                              "spso-plus: polish_space: decision scales the problem's box to 1, "
+                              "and problem '" +
+                                  run.problem().name() +
+                                  "' has an unbounded or empty range; use polish_space: genotype");
+        polish_periodic_.assign(std::size_t(polish_n_), 0);
+        decision_.resize(polish_n_);
+    } else {
+        polish_lower_ = box_.lower;
+        polish_range_ = range_;
+        polish_periodic_ = periodic_;
+    }
 }
 
 void Swarm::initialize() {
@@ -561,7 +609,16 @@ bool Swarm::polishing() {
 
 void Swarm::begin_polish() {
     polishing_ = true;
-    polish_x_ = ((global_ - box_.lower).array() / range_.array()).matrix();
+    if (polish_in_decision_) {
+        run_.encoding().decode(std::span<const double>(global_.data(), std::size_t(D_)),
+                               std::span<double>(decision_.data(), std::size_t(polish_n_)));
+        polish_x_ = ((decision_ - polish_lower_).array() / polish_range_.array())
+                        .cwiseMax(0.0)
+                        .cwiseMin(1.0)
+                        .matrix();
+    } else {
+        polish_x_ = ((global_ - box_.lower).array() / range_.array()).matrix();
+    }
     sigma_ = settings_.polish_step;
     success_rate_ = 2.0 / 11.0;  // the target rate
     shape_.setIdentity();
@@ -570,21 +627,35 @@ void Swarm::begin_polish() {
 }
 
 void Swarm::polish_candidate() {
-    for (Eigen::Index d = 0; d < D_; ++d)
+    for (Eigen::Index d = 0; d < polish_n_; ++d)
         z_[d] = rng_.normal();
     step_shape_.noalias() = shape_ * z_;
-    for (Eigen::Index d = 0; d < D_; ++d) {
+    // In the genotype the candidate is the genotype; in the decision space it is encoded into it.
+    Vector& point = polish_in_decision_ ? decision_ : candidate_;
+    for (Eigen::Index d = 0; d < polish_n_; ++d) {
         const double y = polish_x_[d] + sigma_ * step_shape_[d];
-        polish_y_[d] =
-            periodic_[std::size_t(d)] ? detail::wrapped(y, 0.0, 1.0) : std::clamp(y, 0.0, 1.0);
-        candidate_[d] = box_.lower[d] + range_[d] * polish_y_[d];
+        if (polish_in_decision_) {
+            // Reflected, not clamped, so that a candidate past a face is not on it; and the step
+            // the shape learns from is the one taken. Learning from A z while the faces turn
+            // the steps aside collapses the covariance across a face that the search runs along
+            // (a rotated ellipsoid's valley meeting the box): 1 or 2 runs in 10 stalled there.
+            polish_y_[d] = reflected_into_unit(y);
+            if (polish_y_[d] != y) step_shape_[d] = (polish_y_[d] - polish_x_[d]) / sigma_;
+        } else {
+            polish_y_[d] = polish_periodic_[std::size_t(d)] ? detail::wrapped(y, 0.0, 1.0)
+                                                            : std::clamp(y, 0.0, 1.0);
+        }
+        point[d] = polish_lower_[d] + polish_range_[d] * polish_y_[d];
     }
+    if (polish_in_decision_)
+        run_.encoding().encode(std::span<const double>(decision_.data(), std::size_t(polish_n_)),
+                               std::span<double>(candidate_.data(), std::size_t(D_)));
 }
 
 // The step-size rule and, after a success, the rank-one update of C = A A^T along the evolution
 // path, with the constants of Igel et al. (2006) for dimension D.
 void Swarm::update_polish_shape(bool success) {
-    const double n = double(D_);
+    const double n = double(polish_n_);
     const double damping = 1.0 + n / 2.0, target = 2.0 / 11.0, rate_learning = 1.0 / 12.0;
     const double path_learning = 2.0 / (n + 2.0), covariance_learning = 2.0 / (n * n + 6.0);
     const double threshold = 0.44;

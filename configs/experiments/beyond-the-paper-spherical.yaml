@@ -10,7 +10,8 @@
 # Cartesian pso and spso-plus show what a PSO reaches in the same cell without a spherical map.
 # spso is the paper's loop; it and spso-plus wrap the periodic coordinates round; spso-plus runs as in beyond-the-paper-functions.yaml (one
 # swarm, w from 0.9 to 0.2, constant c1 = c2 = 1.49618, its final (1+1)-CMA-ES polish).
-# About 3.5 min of one core:
+# The last four rows polish in the problem's coordinates (polish_space: decision) while the swarm
+# keeps the spherical encoding. About 5 min of one core:
 #   starling run configs/experiments/beyond-the-paper-spherical.yaml --threads 1 --out results/beyond-spherical
 #   starling stats results/beyond-spherical --table summary
 # and the runs at error < 1e-8 of each cell from runs.jsonl: docs/reproduction.md, "Beyond the
@@ -57,3 +58,9 @@ algorithms:
   - {name: spso-plus, label: spso-plus-chain-new-polish30, population: 50, encoding: {name: spherical-chain, chain_length: 1, azimuth: periodic, length: to-box-edge}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618, polish: 0.3}
   - {name: spso-plus, label: spso-plus-hyper-new-polish30, population: 50, encoding: {name: hyperspherical, block_size: 2, azimuth: periodic, length: to-box-edge}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618, polish: 0.3}
   - {name: spso-plus, label: spso-plus-cartesian-polish30, population: 50, encoding: cartesian, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618, polish: 0.3}
+  # The hybrid: the swarm in spherical coordinates, the polish in the problem's (polish_space:
+  # decision: the global best decoded, each candidate encoded back), with 5 % and 30 % of the run
+  - {name: spso-plus, label: spso-plus-chain-new-decision, population: 50, encoding: {name: spherical-chain, chain_length: 1, azimuth: periodic, length: to-box-edge}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618, polish_space: decision}
+  - {name: spso-plus, label: spso-plus-hyper-new-decision, population: 50, encoding: {name: hyperspherical, block_size: 2, azimuth: periodic, length: to-box-edge}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618, polish_space: decision}
+  - {name: spso-plus, label: spso-plus-chain-new-decision-polish30, population: 50, encoding: {name: spherical-chain, chain_length: 1, azimuth: periodic, length: to-box-edge}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618, polish: 0.3, polish_space: decision}
+  - {name: spso-plus, label: spso-plus-hyper-new-decision-polish30, population: 50, encoding: {name: hyperspherical, block_size: 2, azimuth: periodic, length: to-box-edge}, swarms: 1, w: 0.9, w_end: 0.2, acceleration: constant, c1: 1.49618, c2: 1.49618, polish: 0.3, polish_space: decision}

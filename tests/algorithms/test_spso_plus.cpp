@@ -7,8 +7,12 @@
 #include "starling/algorithms/pso.hpp"
 #include "starling/algorithms/spso_plus.hpp"
 #include "starling/core/error.hpp"
+#include "starling/core/vector_math.hpp"
 
+#include <Eigen/QR>
 #include <catch2/catch.hpp>
+
+#include <numbers>
 
 using namespace starling;
 using namespace starling::testing;
@@ -430,4 +434,184 @@ TEST_CASE(
     }
     CHECK(solved == 5);
     CHECK(same_search < 5);  // were the azimuths clamped, the two runs would be the same
+}
+
+namespace {
+
+// sum_i 10^(6 i / (D-1)) z_i^2 with z = R (x - c): the rotated ellipsoid (condition 1e6) on
+// [-5, 5]^D, minimum 0 at c. R is the Q of a QR factorisation of a fixed integer matrix, so
+// every axis of the ellipsoid is oblique to every coordinate.
+struct RotatedEllipsoid {
+    Bounds box;
+    Vector centre;
+    Matrix rotation;
+    Vector weights;
+
+    explicit RotatedEllipsoid(std::size_t dimension) : box(Bounds::uniform(dimension, -5.0, 5.0)) {
+        const auto n = Eigen::Index(dimension);
+        centre.resize(n);
+        weights.resize(n);
+        Matrix m(n, n);
+        for (Eigen::Index i = 0; i < n; ++i) {
+            centre[i] = 3.5 - 0.9 * double(i);  // near the faces at both ends
+            weights[i] = vector_math::exp(std::numbers::ln10 * 6.0 * double(i) / double(n - 1));
+            for (Eigen::Index j = 0; j < n; ++j)
+                m(i, j) = double((i * 13 + j * 7 + i * j) % 11) - 5.0;
+        }
+        rotation = Eigen::HouseholderQR<Matrix>(m).householderQ();
+    }
+    std::string name() const { return "rotated-ellipsoid"; }
+    std::size_t dimension() const { return box.size(); }
+    const Bounds& bounds() const { return box; }
+    double evaluate(std::span<const double> x) const {
+        const Vector z =
+            rotation * (Eigen::Map<const Vector>(x.data(), Eigen::Index(x.size())) - centre);
+        return (weights.array() * z.array().square()).sum();
+    }
+};
+
+// The decoupled spherical encodings of configs/experiments/beyond-the-paper-spherical.yaml.
+AnyEncoding decoupled_chain(const AnyProblem& problem) {
+    ParameterSet p = default_parameters(test_registry().encoding("spherical-chain").info);
+    p.set("chain_length", std::int64_t(1));
+    p.set("azimuth", std::string("periodic"));
+    p.set("length", std::string("to-box-edge"));
+    return make_encoding(test_registry(), "spherical-chain", p, problem);
+}
+AnyEncoding polar_pairs(const AnyProblem& problem) {
+    ParameterSet p = default_parameters(test_registry().encoding("hyperspherical").info);
+    p.set("block_size", std::int64_t(2));
+    p.set("azimuth", std::string("periodic"));
+    p.set("length", std::string("to-box-edge"));
+    return make_encoding(test_registry(), "hyperspherical", p, problem);
+}
+
+// The spso-plus rows of beyond-the-paper-spherical.yaml, with 30 % of the run polished.
+SpsoPlus::Settings for_functions() {
+    SpsoPlus::Settings s;
+    s.population = 50;
+    s.swarms = 1;
+    s.inertia = 0.9;
+    s.inertia_end = 0.2;
+    s.time_varying_acceleration = false;
+    s.c1 = s.c2 = 1.49618;
+    s.polish = 0.3;
+    return s;
+}
+
+// An encoding without encode(): polish_space decision cannot use it.
+struct DecodeOnly {
+    Bounds box;
+    std::string name() const { return "decode-only"; }
+    const Bounds& genotype_bounds() const { return box; }
+    std::size_t decision_dimension() const { return box.size(); }
+    std::string repair_rule() const { return "none: the genotype is the decision vector"; }
+    void decode(std::span<const double> g, std::span<double> x) const {
+        std::copy(g.begin(), g.end(), x.begin());
+    }
+};
+
+}  // namespace
+
+TEST_CASE(
+    "spso-plus polish_space: the decoupled spherical encodings give back every point of the box, "
+    "so the polish can search the problem's coordinates through them",
+    "[algorithms][spso-plus][spherical]") {
+    // 2-d points (D = 8) and 3-d points (D = 9) for the chain, polar pairs with an odd block.
+    for (const std::size_t dimension : {8u, 9u}) {
+        const AnyProblem problem = ShiftedSphere(dimension);
+        for (const AnyEncoding& encoding : {decoupled_chain(problem), polar_pairs(problem)}) {
+            INFO(encoding.name() << ", D = " << dimension);
+            REQUIRE(encoding.can_encode());
+            Random rng(5);
+            const auto n = Eigen::Index(dimension);
+            Vector x(n), back(n), g(encoding.genotype_bounds().lower.size());
+            for (int trial = 0; trial < 200; ++trial) {
+                for (Eigen::Index d = 0; d < x.size(); ++d)
+                    // a quarter of the coordinates on a face, where the lengths are 1
+                    x[d] = rng.uniform() < 0.25 ? (rng.uniform() < 0.5 ? -5.0 : 5.0)
+                                                : rng.uniform(-5.0, 5.0);
+                encoding.encode(std::span<const double>(x.data(), std::size_t(x.size())),
+                                std::span<double>(g.data(), std::size_t(g.size())));
+                CHECK(encoding.genotype_bounds().contains(
+                    std::span<const double>(g.data(), std::size_t(g.size()))));
+                encoding.decode(std::span<const double>(g.data(), std::size_t(g.size())),
+                                std::span<double>(back.data(), std::size_t(back.size())));
+                CHECK((back - x).cwiseAbs().maxCoeff() < 1e-12);
+            }
+        }
+    }
+}
+
+TEST_CASE(
+    "spso-plus polish_space: decision reaches a rotated ellipsoid's optimum through the "
+    "spherical encodings, where the polish in spherical coordinates does not",
+    "[algorithms][spso-plus][spherical]") {
+    // D = 9: 3-d points for the chain, four polar pairs and a last coordinate for the other.
+    const AnyProblem problem = RotatedEllipsoid(9);
+    SpsoPlus::Settings s = for_functions();
+    for (const AnyEncoding& encoding : {decoupled_chain(problem), polar_pairs(problem)}) {
+        for (const std::uint64_t seed : {1u, 2u, 3u}) {
+            INFO(encoding.name() << ", seed " << seed);
+            auto best = [&](SpsoPlus::PolishSpace space) {
+                s.polish_space = space;
+                // check_bounds: every genotype the polish encodes lies in the genotype box.
+                Run run(problem, encoding, evaluations(40000), seed, {},
+                        RunOptions{.check_bounds = true});
+                const SpsoPlus::Report report = SpsoPlus(s).optimize_with_report(run);
+                // The polish's evaluations are the run's, and its best is the run's best.
+                CHECK(report.swarm_evaluations + report.polish_evaluations == run.evaluations());
+                CHECK(report.polish_evaluations > 10000);
+                CHECK(report.global_best == run.best());
+                return run.best().value;
+            };
+            CHECK(best(SpsoPlus::PolishSpace::decision) < 1e-8);
+            CHECK(best(SpsoPlus::PolishSpace::genotype) > 1e-4);
+        }
+    }
+}
+
+TEST_CASE("spso-plus polish_space: the default is the genotype, and decision changes the search",
+          "[algorithms][spso-plus]") {
+    CHECK(SpsoPlus::Settings().polish_space == SpsoPlus::PolishSpace::genotype);
+    CHECK(make_algorithm("spso-plus").extract<SpsoPlus>()->settings().polish_space ==
+          SpsoPlus::PolishSpace::genotype);
+    CHECK(make_algorithm("spso-plus", {{"polish_space", std::string("decision")}})
+              .extract<SpsoPlus>()
+              ->settings()
+              .polish_space == SpsoPlus::PolishSpace::decision);
+    // The same run with the setting left out and given as genotype, then as decision.
+    const AnyProblem problem = ShiftedSphere(8);
+    SpsoPlus::Settings s = plain(20);
+    s.polish = 0.25;
+    SpsoPlus::Settings genotype = s, decision = s;
+    genotype.polish_space = SpsoPlus::PolishSpace::genotype;
+    decision.polish_space = SpsoPlus::PolishSpace::decision;
+    const Outcome left_out = run_spso_plus(s, problem, evaluations(3000), 4, "spherical-chain");
+    const Outcome given = run_spso_plus(genotype, problem, evaluations(3000), 4, "spherical-chain");
+    const Outcome other = run_spso_plus(decision, problem, evaluations(3000), 4, "spherical-chain");
+    CHECK(left_out.run_best_genotype == given.run_best_genotype);
+    CHECK(other.run_best_genotype != given.run_best_genotype);
+    CHECK(other.report.polish_evaluations == given.report.polish_evaluations);
+}
+
+TEST_CASE("spso-plus polish_space: bad values and encodings that cannot encode are refused",
+          "[algorithms][spso-plus]") {
+    CHECK_THROWS_WITH(make_algorithm("spso-plus", {{"polish_space", std::string("cartesian")}}),
+                      Catch::Contains("polish_space"));
+    const AnyProblem problem = ShiftedSphere(4);
+    const AnyEncoding decode_only = DecodeOnly{Bounds::uniform(4, -5.0, 5.0)};
+    REQUIRE_FALSE(decode_only.can_encode());
+    SpsoPlus::Settings s = plain(10);
+    s.polish = 0.2;
+    s.polish_space = SpsoPlus::PolishSpace::decision;
+    Run run(problem, decode_only, evaluations(500), 1);
+    CHECK_THROWS_AS(SpsoPlus(s).optimize(run), ConfigError);
+    Run again(problem, decode_only, evaluations(500), 1);
+    CHECK_THROWS_WITH(SpsoPlus(s).optimize(again),
+                      Catch::Contains("polish_space") && Catch::Contains("decode-only"));
+    // In the genotype the same encoding is fine.
+    s.polish_space = SpsoPlus::PolishSpace::genotype;
+    Run genotype(problem, decode_only, evaluations(500), 1);
+    CHECK_NOTHROW(SpsoPlus(s).optimize(genotype));
 }

@@ -29,9 +29,26 @@
 //                       population, keeps the size.
 //   polish              the last fraction of the run's length goes to a (1+1)-CMA-ES (Igel,
 //                       Suttorp & Hansen 2006, Cholesky-factor form) started at the global best
-//                       with step polish_step x each genotype range; its evaluations count in the
-//                       budget, one iteration being a population's worth of them. It does not
-//                       start while every solution is infeasible. 0 = off.
+//                       with step polish_step x each range of the space it searches
+//                       (polish_space); its evaluations count in the budget, one iteration being
+//                       a population's worth of them. It does not start while every solution is
+//                       infeasible. 0 = off.
+//   polish_space        where the polish searches: genotype (the default: in the encoding's
+//                       coordinates, each genotype range scaled to 1, a step past the box clamped)
+//                       | decision (in the problem's own coordinates, each decision range scaled
+//                       to 1: the global best is decoded, each candidate is reflected into the
+//                       problem's box, the shape learns from the step so taken, and the candidate
+//                       is encoded back (Encoding::encode) and that genotype evaluated through the
+//                       run, so the budget, the constraint rule and the best-so-far are the same).
+//                       With a spherical encoding the swarm then searches in spherical coordinates
+//                       and the polish in cartesian ones: a straight valley of the problem (a
+//                       rotated ellipsoid's) is curved in spherical coordinates, where the
+//                       CMA-ES's one covariance cannot follow it. Needs an encoding with encode()
+//                       (refused otherwise), and one whose decode(encode(x)) is x: so are the
+//                       hyperspherical encodings and the free decoupled chain (chain_length 1)
+//                       for every x in the box; a chained or anchored spherical chain clamps the
+//                       steps and angles it cannot make (spherical_chain.hpp), and the polish
+//                       then evaluates a point near its candidate, not the candidate.
 //   opposition          opposition-based initialisation (Rahnamayan et al. 2008): the initial
 //                       population and its opposite (lower + upper - x) are evaluated and the best
 //                       half kept; the extra evaluations count in the budget.
@@ -65,6 +82,7 @@ class SpsoPlus {
   public:
     enum class Topology { global, ring, von_neumann };
     enum class Inertia { damped, linear };
+    enum class PolishSpace { genotype, decision };
     // The defaults are written once, in parameters(): Settings() is parameters() at their
     // defaults, and Settings(p) reads each field from its parameter by name (spso_plus.cpp).
     struct Settings {
@@ -94,6 +112,7 @@ class SpsoPlus {
         std::size_t population_end;  // 0 = the population stays
         double polish;               // final fraction of the run for the (1+1)-CMA-ES; 0 = none
         double polish_step;
+        PolishSpace polish_space;  // the polish's coordinates: the genotype's or the problem's
     };
 
     explicit SpsoPlus(Settings settings);
