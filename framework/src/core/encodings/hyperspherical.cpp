@@ -132,7 +132,16 @@ void Hyperspherical::encode_block(std::span<const double> x, std::span<double> g
         g[0] = to_box_edge_ ? (way > 0.0 ? v / way : 0.0) : v;
         return;
     }
-    Vector v(static_cast<Eigen::Index>(d));
+    // The block's offsets from the centre in a buffer aligned as a Vector's, so that the norms
+    // below sum in the order they did in a Vector (the same bits), and nothing is allocated for
+    // a block of up to 32 coordinates (encode() runs once per evaluation in spso-plus's
+    // polish_space: decision).
+    constexpr std::size_t on_stack = 32;
+    alignas(EIGEN_MAX_ALIGN_BYTES) std::array<double, on_stack> buffer;
+    Vector longer;
+    if (d > on_stack) longer.resize(Eigen::Index(d));
+    Eigen::Map<Vector, Eigen::AlignedMax> v(d > on_stack ? longer.data() : buffer.data(),
+                                            Eigen::Index(d));
     for (std::size_t i = 0; i < d; ++i)
         v[Eigen::Index(i)] = x[i] - centre_[Eigen::Index(offset + i)];
     g[0] = v.norm();

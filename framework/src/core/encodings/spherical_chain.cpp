@@ -169,16 +169,24 @@ void SphericalChain::decode(std::span<const double> g, std::span<double> x) cons
 }
 
 void SphericalChain::encode(std::span<const double> x, std::span<double> g) const {
+    // Points of at most 3 coordinates on the stack: encode() runs once per evaluation in
+    // spso-plus's polish_space: decision, and allocates nothing.
     const bool reference = convention_ == Convention::reference;
-    Vector previous = origin_;
     const auto K = Eigen::Index(k_);
+    std::array<double, 3> previous{};
     for (std::size_t p = 0; p < points_; ++p) {
         const auto base = Eigen::Index(p * k_);
-        if (p % chain_length_ == 0) previous = origin_;
-        const Vector point = Eigen::Map<const Vector>(x.data() + base, K);
-        const Vector step = point - previous;
+        if (p % chain_length_ == 0)
+            for (std::size_t c = 0; c < k_; ++c)
+                previous[c] = origin_[Eigen::Index(c)];
+        std::array<double, 3> step{};
+        for (std::size_t c = 0; c < k_; ++c)
+            step[c] = x[std::size_t(base) + c] - previous[c];
         const double horizontal = std::hypot(step[0], step[1]);
-        const double r = step.norm();
+        // The squares summed in order, as Eigen's norm() of the 2 or 3 coordinates did.
+        double squares = step[0] * step[0] + step[1] * step[1];
+        if (k_ == 3) squares += step[2] * step[2];
+        const double r = std::sqrt(squares);
         double phi =
             reference ? vector_math::atan2(step[0], step[1]) : vector_math::atan2(step[1], step[0]);
         // Pick the turn of the azimuth nearest the range's centre.
@@ -197,7 +205,8 @@ void SphericalChain::encode(std::span<const double> x, std::span<double> g) cons
         }
         if (k_ == 3) g[std::size_t(base) + 1] = vector_math::atan2(step[2], horizontal);
         g[std::size_t(base + K - 1)] = phi;
-        previous = point;
+        for (std::size_t c = 0; c < k_; ++c)
+            previous[c] = x[std::size_t(base) + c];
     }
     genotype_.clamp(g);
 }
