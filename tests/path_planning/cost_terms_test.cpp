@@ -180,6 +180,59 @@ TEST_CASE("a term added through the registry is evaluated, weighted and named",
     CHECK(feasible > 0);
 }
 
+// A term that reads the altitudes and checks them: each interior waypoint's z must be its height
+// above the ground plus the ground under it, for the path being evaluated now.
+class AltitudeSpyTerm final : public CopyablePathCostTerm<AltitudeSpyTerm> {
+  public:
+    AltitudeSpyTerm(std::shared_ptr<const Terrain> terrain, std::shared_ptr<std::size_t> wrong)
+        : terrain_(std::move(terrain)), wrong_(std::move(wrong)) {}
+    TermValue evaluate(const PathGeometry& path, bool, double&) const override {
+        for (std::size_t k = 1; k + 1 < path.points(); ++k)
+            *wrong_ += path.z[k] != path.agl[k] + terrain_->height_at(path.x[k], path.y[k]);
+        return {0.0, 0.0};
+    }
+
+  private:
+    std::shared_ptr<const Terrain> terrain_;
+    std::shared_ptr<std::size_t> wrong_;
+};
+
+TEST_CASE("terms of the plane go before the altitudes are read; a term that reads them gets them",
+          "[path_planning][cost_terms]") {
+    // The threats term reads no altitude unless a threat has a top, so the safe cost evaluates
+    // it before the DEM lookups (SafeCost::load_altitudes_for); every term that reads altitudes
+    // must still see the current path's, whether or not the threats stopped an evaluation early.
+    testing::TemporaryFolder folder;
+    auto wrong = std::make_shared<std::size_t>(0);
+    Registry registry;
+    register_cost_terms(registry);
+    add_cost_term(registry, {{"altitude-spy", "checks z", {}},
+                             "",
+                             1.0,
+                             [wrong](const CostTermContext& c) {
+                                 return std::make_unique<AltitudeSpyTerm>(c.model.terrain, wrong);
+                             }});
+    for (const bool top : {false, true}) {
+        std::string text = scenario_text("cost: {terms: [{name: altitude-spy}]}\n");
+        if (top) text.replace(text.find("radius: 150}"), 12, "radius: 150, height: 120}");
+        const UavPathProblem problem =
+            make_uav_path_problem(folder.write("spy.yaml", text), std::nullopt, 0,
+                                  UavPathProblem::default_corridor, &registry);
+        std::size_t feasible = 0, infeasible = 0;
+        for (const auto& x : random_paths(problem, 300)) {
+            const CostBreakdown b = problem.breakdown(x);
+            (b.feasible ? feasible : infeasible) += 1;
+            problem.evaluate(x);
+            problem.evaluate_constrained(x);
+        }
+        INFO((top ? "a threat with a top: " : "no top: ") << feasible << " feasible, " << infeasible
+                          << " infeasible paths");
+        CHECK(feasible > 0);
+        CHECK(infeasible > 0);
+        CHECK(*wrong == 0);
+    }
+}
+
 TEST_CASE("a hard term added through the registry makes paths infeasible with its violation",
           "[path_planning][cost_terms]") {
     testing::TemporaryFolder folder;
