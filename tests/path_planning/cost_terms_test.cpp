@@ -206,12 +206,10 @@ TEST_CASE("terms of the plane go before the altitudes are read; a term that read
     auto wrong = std::make_shared<std::size_t>(0);
     Registry registry;
     register_cost_terms(registry);
-    add_cost_term(registry, {{"altitude-spy", "checks z", {}},
-                             "",
-                             1.0,
-                             [wrong](const CostTermContext& c) {
-                                 return std::make_unique<AltitudeSpyTerm>(c.model.terrain, wrong);
-                             }});
+    add_cost_term(registry,
+                  {{"altitude-spy", "checks z", {}}, "", 1.0, [wrong](const CostTermContext& c) {
+                       return std::make_unique<AltitudeSpyTerm>(c.model.terrain, wrong);
+                   }});
     for (const bool top : {false, true}) {
         std::string text = scenario_text("cost: {terms: [{name: altitude-spy}]}\n");
         if (top) text.replace(text.find("radius: 150}"), 12, "radius: 150, height: 120}");
@@ -225,8 +223,8 @@ TEST_CASE("terms of the plane go before the altitudes are read; a term that read
             problem.evaluate(x);
             problem.evaluate_constrained(x);
         }
-        INFO((top ? "a threat with a top: " : "no top: ") << feasible << " feasible, " << infeasible
-                          << " infeasible paths");
+        INFO((top ? "a threat with a top: " : "no top: ")
+             << feasible << " feasible, " << infeasible << " infeasible paths");
         CHECK(feasible > 0);
         CHECK(infeasible > 0);
         CHECK(*wrong == 0);
