@@ -18,11 +18,13 @@ function(starling_add_test)
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES} $<TARGET_OBJECTS:starling_catch_main>)
   target_link_libraries(${ARG_NAME} PRIVATE Catch2::Catch2 starling_warnings ${ARG_LIBRARIES})
-  # The test programs themselves at -O1 in an optimised build: the code under test is the
-  # libraries' (at -O3), and a third of the build's compile time was the tests' own files at
-  # -O3. x86-64 at -O1 and -O3 computes the same bits (no fused multiply-add in the baseline,
-  # no reassociation without -ffast-math), so inline code in the headers agrees too.
-  target_compile_options(${ARG_NAME} PRIVATE $<$<CONFIG:Release>:-O1>)
+  # The test programs' own files at -O1 in an optimised build and at -O0 in the sanitizer
+  # build: the code under test is the libraries' (at -O3, or -O1 with the sanitizers), and the
+  # tests' own files were a third of each build's compile time (-O0 halves it under the
+  # sanitizers). x86-64 at -O0, -O1 and -O3 computes the same bits (no fused multiply-add in
+  # the baseline, no reassociation without -ffast-math), so inline code in the headers agrees.
+  target_compile_options(${ARG_NAME} PRIVATE $<$<CONFIG:Release>:-O1>
+                                             $<$<CONFIG:RelWithDebInfo>:-O0>)
   target_include_directories(${ARG_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
                                                  ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${ARG_NAME} PRIVATE
