@@ -72,6 +72,19 @@ Outcome run_spso_plus(const SpsoPlus::Settings& settings, const AnyProblem& prob
     return out;
 }
 
+// The spso-plus rows of configs/experiments/beyond-the-paper-spherical.yaml for functions (one
+// swarm, w from 0.9 to 0.2, constant c1 = c2 = 1.49618), with the default polish.
+SpsoPlus::Settings settings_for_functions() {
+    SpsoPlus::Settings s;
+    s.population = 50;
+    s.swarms = 1;
+    s.inertia = 0.9;
+    s.inertia_end = 0.2;
+    s.time_varying_acceleration = false;
+    s.c1 = s.c2 = 1.49618;
+    return s;
+}
+
 }  // namespace
 
 TEST_CASE("spso-plus is registered next to the faithful spso, with its encoding and rules",
@@ -357,14 +370,7 @@ TEST_CASE(
     // the paper's chain, which builds each point from the one before, cannot reach it (as on the
     // shifted 30-d sphere of benchmark-functions.yaml); each point is 5.66 from the centre, so
     // the decoupled chain can.
-    // The settings of configs/experiments/beyond-the-paper-spherical.yaml for functions.
-    SpsoPlus::Settings s;
-    s.population = 50;
-    s.swarms = 1;
-    s.inertia = 0.9;
-    s.inertia_end = 0.2;
-    s.time_varying_acceleration = false;
-    s.c1 = s.c2 = 1.49618;
+    const SpsoPlus::Settings s = settings_for_functions();
     Vector optimum(10);
     for (Eigen::Index i = 0; i < 10; ++i)
         optimum[i] = (i / 2) % 2 == 0 ? -4.0 : 4.0;
@@ -486,15 +492,9 @@ AnyEncoding polar_pairs(const AnyProblem& problem) {
     return make_encoding(test_registry(), "hyperspherical", p, problem);
 }
 
-// The spso-plus rows of beyond-the-paper-spherical.yaml, with 30 % of the run polished.
+// The same with 30 % of the run polished, as the polish_space rows.
 SpsoPlus::Settings for_functions() {
-    SpsoPlus::Settings s;
-    s.population = 50;
-    s.swarms = 1;
-    s.inertia = 0.9;
-    s.inertia_end = 0.2;
-    s.time_varying_acceleration = false;
-    s.c1 = s.c2 = 1.49618;
+    SpsoPlus::Settings s = settings_for_functions();
     s.polish = 0.3;
     return s;
 }
