@@ -250,9 +250,8 @@ class Swarm {
     const bool polish_in_decision_;
     const Eigen::Index polish_n_;
     Vector polish_lower_, polish_range_;
-    std::vector<char> polish_periodic_;  // the genotype's periodic coordinates; none in decision
-    Vector decision_;                    // polish_space decision: the candidate in the problem's
-                                         // coordinates, before it is encoded into candidate_
+    Vector decision_;  // polish_space decision: the candidate in the problem's
+                       // coordinates, before it is encoded into candidate_
     bool polishing_ = false;
     Vector polish_x_;  // the parent, scaled
     double sigma_ = 0.0;
@@ -323,12 +322,10 @@ Swarm::Swarm(Run& run, const SpsoPlus::Settings& settings, SpsoPlus::Report& rep
                               "and problem '" +
                                   run.problem().name() +
                                   "' has an unbounded or empty range; use polish_space: genotype");
-        polish_periodic_.assign(std::size_t(polish_n_), 0);
         decision_.resize(polish_n_);
     } else {
         polish_lower_ = box_.lower;
         polish_range_ = range_;
-        polish_periodic_ = periodic_;
     }
 }
 
@@ -642,8 +639,8 @@ void Swarm::polish_candidate() {
             polish_y_[d] = reflected_into_unit(y);
             if (polish_y_[d] != y) step_shape_[d] = (polish_y_[d] - polish_x_[d]) / sigma_;
         } else {
-            polish_y_[d] = polish_periodic_[std::size_t(d)] ? detail::wrapped(y, 0.0, 1.0)
-                                                            : std::clamp(y, 0.0, 1.0);
+            polish_y_[d] =
+                periodic_[std::size_t(d)] ? detail::wrapped(y, 0.0, 1.0) : std::clamp(y, 0.0, 1.0);
         }
         point[d] = polish_lower_[d] + polish_range_[d] * polish_y_[d];
     }

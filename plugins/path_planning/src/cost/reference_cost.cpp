@@ -14,9 +14,6 @@ namespace starling::path_planning {
 namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
-// The public code's threshold for turns and changes of climb (reference_cost_settings()), as
-// angle_test_ has it.
-constexpr double threshold_degrees = 45.0;
 
 // DistP2S.m: distance from point (cx, cy) to the segment a-b, in the public code's arithmetic.
 inline double distance_to_segment(double cx, double cy, double ax, double ay, double bx, double by,

@@ -80,7 +80,9 @@ class ReferenceCost final : public CostModel {
     // The smoothness term's arc tangents, gathered to be taken in two calls on the vector
     // units: per interior point, whether its turn and its climb count, and the arguments and
     // results (one for a turn, two for a climb).
-    AngleThreshold angle_test_{45.0};  // the public code's threshold for turns and climbs
+    // The public code's threshold for turns and changes of climb (reference_cost_settings()).
+    static constexpr double threshold_degrees = 45.0;
+    AngleThreshold angle_test_{threshold_degrees};
     mutable std::vector<AngleVerdict> turn_, climb_;
     mutable std::vector<double> turn_y_, turn_x_, turn_angle_, climb_y_, climb_x_, climb_angle_;
     mutable CostBreakdown scratch_;  // evaluate_constrained's
