@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <vector>
 
 using namespace starling;
 
@@ -40,6 +42,22 @@ struct BlindHalfLine {
     std::size_t dimension() const { return 1; }
     const Bounds& bounds() const { return box; }
     double evaluate(std::span<const double> x) const { return x[0] < 5.0 ? inf : x[0]; }
+};
+
+// HalfLine with the second form of evaluate_constrained: it notes what the run asked for, and
+// leaves out the cost of an infeasible point when allowed to.
+struct NotingHalfLine : HalfLine {
+    std::shared_ptr<std::vector<CostOfInfeasible>> asked =
+        std::make_shared<std::vector<CostOfInfeasible>>();
+    std::string name() const { return "noting-half-line"; }
+    using HalfLine::evaluate_constrained;
+    ConstrainedCost evaluate_constrained(std::span<const double> x, CostOfInfeasible need) const {
+        asked->push_back(need);
+        const ConstrainedCost c = evaluate_constrained(x);
+        return need == CostOfInfeasible::skippable && c.violation > 0.0
+                   ? ConstrainedCost{inf, c.violation}
+                   : c;
+    }
 };
 
 AnyEncoding cartesian_for(const AnyProblem& p) {
@@ -167,6 +185,33 @@ TEST_CASE("the Run judges evaluations by its rule and keeps the best by it", "[c
         const auto f = judge_points(problem, {4.0, 6.0}, o);
         CHECK(f[0].value == 4.5);
         CHECK(f[0] < f[1]);
+    }
+}
+
+TEST_CASE("the Run tells the problem whether the rule reads the cost of an infeasible point",
+          "[constraints][run]") {
+    CHECK(cost_of_infeasible(ConstraintRule::deb) == CostOfInfeasible::skippable);
+    CHECK(cost_of_infeasible(ConstraintRule::death) == CostOfInfeasible::skippable);
+    CHECK(cost_of_infeasible(ConstraintRule::penalty) == CostOfInfeasible::needed);
+    const NotingHalfLine noting;
+    const AnyProblem problem = noting;  // the copy shares the notes
+    CHECK(problem.measures_violation());
+    SECTION("deb: skippable, and the verdicts are those of the full answers") {
+        Fitness best;
+        const auto f =
+            judge_points(problem, {1.0, 4.0, 6.0}, options_for(ConstraintRule::deb), &best);
+        CHECK(*noting.asked == std::vector<CostOfInfeasible>(3, CostOfInfeasible::skippable));
+        const auto full =
+            judge_points(HalfLine{}, {1.0, 4.0, 6.0}, options_for(ConstraintRule::deb));
+        CHECK(f == full);
+        CHECK(best.cost == 6.0);
+    }
+    SECTION("penalty: needed, the penalised cost of the infeasible point is its own") {
+        RunOptions o = options_for(ConstraintRule::penalty);
+        o.settings.constraints.penalty_weight = 0.5;
+        const auto f = judge_points(problem, {4.0, 6.0}, o);
+        CHECK(*noting.asked == std::vector<CostOfInfeasible>(2, CostOfInfeasible::needed));
+        CHECK(f[0].value == 4.5);
     }
 }
 

@@ -231,6 +231,61 @@ TEST_CASE("terms of the plane go before the altitudes are read; a term that read
     }
 }
 
+// A soft term that counts its evaluations.
+class CountingTerm final : public CopyablePathCostTerm<CountingTerm> {
+  public:
+    explicit CountingTerm(std::shared_ptr<std::size_t> calls) : calls_(std::move(calls)) {}
+    TermValue evaluate(const PathGeometry&, bool, double&) const override {
+        ++*calls_;
+        return {1.0, 1.0};
+    }
+
+  private:
+    std::shared_ptr<std::size_t> calls_;
+};
+
+TEST_CASE("under Deb's rules a path with a violation is judged without its soft terms",
+          "[path_planning][cost_terms][constraints]") {
+    // CostOfInfeasible::skippable (what the Run asks for under deb and death): the violation is
+    // the same bits, the cost of a feasible path too; an infeasible path's soft terms are not
+    // evaluated and its cost is +inf, which no verdict of those rules reads.
+    testing::TemporaryFolder folder;
+    auto calls = std::make_shared<std::size_t>(0);
+    Registry registry;
+    register_cost_terms(registry);
+    add_cost_term(registry,
+                  {{"counter", "counts its calls", {}}, "", 1.0, [calls](const CostTermContext&) {
+                       return std::make_unique<CountingTerm>(calls);
+                   }});
+    const UavPathProblem problem = make_uav_path_problem(
+        folder.write("count.yaml", scenario_text("cost: {terms: [{name: counter}]}\n")),
+        std::nullopt, 0, UavPathProblem::default_corridor, &registry);
+    const ConstraintHandling deb{ConstraintRule::deb}, death{ConstraintRule::death};
+    std::size_t feasible = 0, infeasible = 0;
+    for (const auto& x : random_paths(problem, 300)) {
+        const std::size_t before = *calls;
+        const ConstrainedCost full = problem.evaluate_constrained(x, CostOfInfeasible::needed);
+        REQUIRE(*calls == before + 1);
+        const ConstrainedCost lazy = problem.evaluate_constrained(x, CostOfInfeasible::skippable);
+        CHECK(same_bits(lazy.violation, full.violation));
+        if (full.violation > 0.0) {
+            ++infeasible;
+            CHECK(*calls == before + 1);  // the soft term was left out
+            CHECK(lazy.cost == infinity);
+            CHECK(std::isfinite(full.cost));  // what the penalty rule reads
+        } else {
+            ++feasible;
+            CHECK(*calls == before + 2);
+            CHECK(same_bits(lazy.cost, full.cost));
+        }
+        CHECK(judge(lazy, deb) == judge(full, deb));
+        CHECK(judge(lazy, death) == judge(full, death));
+    }
+    INFO(feasible << " feasible, " << infeasible << " infeasible paths");
+    CHECK(feasible > 0);
+    CHECK(infeasible > 0);
+}
+
 TEST_CASE("a hard term added through the registry makes paths infeasible with its violation",
           "[path_planning][cost_terms]") {
     testing::TemporaryFolder folder;

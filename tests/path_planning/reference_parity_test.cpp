@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
+
 using namespace starling;
 using namespace starling::path_planning;
 using starling::testing::agrees;
@@ -98,7 +100,9 @@ TEST_CASE("reference mode reproduces the public code on all 300 reference paths"
     WARN("reference parity: largest relative difference on finite values " << worst);
 }
 
-TEST_CASE("reference mode's violation is positive exactly on the public code's infinite rows") {
+TEST_CASE(
+    "reference mode's violation is positive exactly on the public code's infinite rows, "
+    "with or without the cost of an infeasible path") {
     const auto dem = testing::require_shared_file("data/ChrismasTerrain.tif");
     const auto csv = testing::require_shared_file("data/reference/spso_reference_costs_dev.csv");
     if (dem.empty() || csv.empty()) return;
@@ -131,6 +135,13 @@ TEST_CASE("reference mode's violation is positive exactly on the public code's i
         // The death penalty of the violation is the public code's cost.
         const Fitness death = judge(c, ConstraintHandling{ConstraintRule::death});
         CHECK((std::isfinite(cost) ? death.value == c.cost : std::isinf(death.value)));
+        // What Deb's rules ask for: the same violation, and the cost only of a feasible path.
+        const ConstrainedCost lazy =
+            uav.evaluate_constrained(as_span(decision), CostOfInfeasible::skippable);
+        CHECK(std::memcmp(&lazy.violation, &c.violation, sizeof(double)) == 0);
+        CHECK((c.violation > 0.0 ? std::isinf(lazy.cost) : lazy.cost == c.cost));
+        const ConstraintHandling deb{ConstraintRule::deb};
+        CHECK(judge(lazy, deb) == judge(c, deb));
     }
     CHECK(infeasible == 164);
 }

@@ -40,6 +40,10 @@ Fitness judge(ConstrainedCost evaluated, const ConstraintHandling& handling) {
     return f;
 }
 
+CostOfInfeasible cost_of_infeasible(ConstraintRule rule) {
+    return rule == ConstraintRule::penalty ? CostOfInfeasible::needed : CostOfInfeasible::skippable;
+}
+
 double scalar_fitness(const Fitness& fitness, const ConstraintHandling& handling) {
     if (handling.rule != ConstraintRule::deb || fitness.tier == 0) return fitness.value;
     // log1p keeps the violation's full relative precision at this magnitude.

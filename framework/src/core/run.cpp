@@ -96,7 +96,7 @@ void Run::evaluate_columns(const MatrixView& G, std::span<Fitness> f) {
     if (uses_violation_) {
         if (constrained_scratch_.size() < count) constrained_scratch_.resize(count);
         const auto answers = std::span<ConstrainedCost>(constrained_scratch_).first(count);
-        problem_->evaluate_constrained_batch(decoded, answers);
+        problem_->evaluate_constrained_batch(decoded, answers, cost_of_infeasible(handling.rule));
         for (std::size_t j = 0; j < count; ++j)
             f[j] = judge(answers[j], handling);
     } else {

@@ -33,6 +33,13 @@ struct ConstrainedCost {
 
 enum class ConstraintRule : std::uint8_t { deb, death, penalty };
 
+// Does the rule read the cost of a solution whose violation is > 0? Deb's rules compare such
+// solutions by violation alone and the death penalty not at all, so a problem may skip its soft
+// cost terms for them and answer +inf as their cost: the verdicts are the same (a run's reported
+// best is evaluated again in full). The penalty adds the violation to that cost: it needs it.
+enum class CostOfInfeasible : std::uint8_t { needed, skippable };
+CostOfInfeasible cost_of_infeasible(ConstraintRule rule);
+
 struct ConstraintHandling {
     ConstraintRule rule = ConstraintRule::deb;
     double penalty_weight = 1000.0;  // the penalty rule's weight per unit of violation

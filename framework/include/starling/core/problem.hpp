@@ -13,6 +13,9 @@
 //       0 = feasible; constraints.hpp), and optionally evaluate_constrained_batch(X, out).
 //       evaluate(x) stays the death-penalised value (+inf when infeasible), so a caller that
 //       knows nothing of constraints never takes an infeasible solution for a good one;
+//       optionally evaluate_constrained(x, CostOfInfeasible): when told `skippable` (the rule
+//       reads no cost of a solution with violation > 0), the problem may leave out the terms
+//       that only add to the cost of such a solution and answer +inf as its cost;
 //   sample_initial(x, rng)   one decision vector from the problem's own initial distribution
 //       (run_settings.hpp: initialization: problem).
 //
@@ -71,6 +74,12 @@ template <class P>
 concept HasConstrainedEvaluate = requires(const P& p, std::span<const double> x) {
     { p.evaluate_constrained(x) } -> std::convertible_to<ConstrainedCost>;
 };
+// The second form comes in addition to the first (a problem that has it has both).
+template <class P>
+concept HasSkippableCostEvaluate = HasConstrainedEvaluate<P> &&
+    requires(const P& p, std::span<const double> x, CostOfInfeasible need) {
+    { p.evaluate_constrained(x, need) } -> std::convertible_to<ConstrainedCost>;
+};
 template <class P>
 concept HasConstrainedBatch = requires(const P& p, const MatrixView& X,
                                        std::span<ConstrainedCost> out) {
@@ -116,9 +125,11 @@ class AnyProblem {
         self_->evaluate_batch(X, out);
     }
     // Costs and violations of every column of X. A problem without a violation measure reports
-    // its cost with violation 0 (measures_violation() is false).
-    void evaluate_constrained_batch(const MatrixView& X, std::span<ConstrainedCost> out) const {
-        self_->evaluate_constrained_batch(X, out);
+    // its cost with violation 0 (measures_violation() is false). With `skippable`, the cost of
+    // a column whose violation is > 0 may be +inf (constraints.hpp, CostOfInfeasible).
+    void evaluate_constrained_batch(const MatrixView& X, std::span<ConstrainedCost> out,
+                                    CostOfInfeasible need = CostOfInfeasible::needed) const {
+        self_->evaluate_constrained_batch(X, out, need);
     }
     bool measures_violation() const { return self_->measures_violation(); }
     bool has_initial_sampler() const { return self_->has_initial_sampler(); }
@@ -148,8 +159,8 @@ class AnyProblem {
         virtual const Bounds& bounds() const = 0;
         virtual double evaluate(std::span<const double> x) const = 0;
         virtual void evaluate_batch(const MatrixView& X, std::span<double> out) const = 0;
-        virtual void evaluate_constrained_batch(const MatrixView& X,
-                                                std::span<ConstrainedCost> out) const = 0;
+        virtual void evaluate_constrained_batch(const MatrixView& X, std::span<ConstrainedCost> out,
+                                                CostOfInfeasible need) const = 0;
         virtual bool measures_violation() const = 0;
         virtual bool has_initial_sampler() const = 0;
         virtual void sample_initial(std::span<double> x, Random& rng) const = 0;
@@ -179,13 +190,15 @@ class AnyProblem {
                     out[std::size_t(j)] = sanitize_fitness(value.evaluate(column(X, j)));
             }
         }
-        void evaluate_constrained_batch(const MatrixView& X,
-                                        std::span<ConstrainedCost> out) const override {
+        void evaluate_constrained_batch(const MatrixView& X, std::span<ConstrainedCost> out,
+                                        [[maybe_unused]] CostOfInfeasible need) const override {
             if constexpr (HasConstrainedBatch<P>) {
                 value.evaluate_constrained_batch(X, out);
             } else {
                 for (Eigen::Index j = 0; j < X.cols(); ++j) {
-                    if constexpr (HasConstrainedEvaluate<P>)
+                    if constexpr (HasSkippableCostEvaluate<P>)
+                        out[std::size_t(j)] = value.evaluate_constrained(column(X, j), need);
+                    else if constexpr (HasConstrainedEvaluate<P>)
                         out[std::size_t(j)] = value.evaluate_constrained(column(X, j));
                     else
                         out[std::size_t(j)] = {sanitize_fitness(value.evaluate(column(X, j))), 0.0};

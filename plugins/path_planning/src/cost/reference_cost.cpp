@@ -232,14 +232,15 @@ void ReferenceCost::load_heights(std::span<const double> x, double& altitude_cos
 }
 
 double ReferenceCost::evaluate(std::span<const double> x) const {
-    return evaluate(x, nullptr);
+    return evaluate(x, nullptr, CostOfInfeasible::skippable);
 }
 
 void ReferenceCost::evaluate(std::span<const double> x, CostBreakdown& breakdown) const {
-    evaluate(x, &breakdown);
+    evaluate(x, &breakdown, CostOfInfeasible::needed);
 }
 
-double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdown) const {
+double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdown,
+                               CostOfInfeasible need) const {
     if (!load_plane(x)) {
         if (breakdown) {
             breakdown->terms.assign(4, infinity);
@@ -259,6 +260,13 @@ double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdo
     const double finite_altitude = altitude_cost;
     if (below_ground > 0.0) altitude_cost = infinity;
     if (!breakdown && altitude_cost == infinity) return infinity;
+    if (breakdown && need == CostOfInfeasible::skippable && tally.depth + below_ground > 0.0) {
+        // The violation is all the rule reads of this path: length and smoothness are left out.
+        breakdown->total = breakdown->relaxed_total = infinity;
+        breakdown->feasible = false;
+        breakdown->violation = tally.depth + below_ground;
+        return infinity;
+    }
 
     double length = 0.0;
     for (std::size_t s = 0; s < path_.segments(); ++s) {
@@ -286,8 +294,9 @@ double ReferenceCost::evaluate(std::span<const double> x, CostBreakdown* breakdo
     return total;
 }
 
-ConstrainedCost ReferenceCost::evaluate_constrained(std::span<const double> x) const {
-    evaluate(x, &scratch_);
+ConstrainedCost ReferenceCost::evaluate_constrained(std::span<const double> x,
+                                                    CostOfInfeasible need) const {
+    evaluate(x, &scratch_, need);
     return {scratch_.relaxed_total, scratch_.violation};
 }
 

@@ -124,9 +124,26 @@ void SafeCost::evaluate(std::span<const double> x, CostBreakdown& b) const {
     b.relaxed_total = feasible ? b.total : weighted_sum(true);
 }
 
-ConstrainedCost SafeCost::evaluate_constrained(std::span<const double> x) const {
-    evaluate(x, scratch_);
-    return {scratch_.relaxed_total, scratch_.violation};
+ConstrainedCost SafeCost::evaluate_constrained(std::span<const double> x,
+                                               CostOfInfeasible need) const {
+    if (need == CostOfInfeasible::needed) {
+        evaluate(x, scratch_);
+        return {scratch_.relaxed_total, scratch_.violation};
+    }
+    // The hard terms come first in order_, and only they add to the violation: once they are
+    // done, a path with a violation needs nothing more (its cost is not read).
+    if (!load_plane(x)) return {infinity, infinity};
+    bool altitudes = false;
+    double violation = 0.0;
+    bool feasible = true;
+    for (std::size_t i : order_) {
+        const Slot& slot = slots_[i];
+        if (!slot.term->hard() && violation > 0.0) return {infinity, violation};
+        load_altitudes_for(*slot.term, altitudes);
+        values_[i] = slot.term->evaluate(path_, false, violation);
+        feasible = feasible && values_[i].value < infinity;
+    }
+    return {feasible ? weighted_sum(false) : weighted_sum(true), violation};
 }
 
 }  // namespace starling::path_planning

@@ -45,8 +45,12 @@ class CostModel {
     // Every term, the total, the violation and the relaxed total.
     virtual void evaluate(std::span<const double> x, CostBreakdown& breakdown) const = 0;
     // The relaxed total and the violation, for the constraint rules: per evaluation, so it
-    // allocates nothing (the breakdown behind it is the cost object's scratch).
-    virtual ConstrainedCost evaluate_constrained(std::span<const double> x) const = 0;
+    // allocates nothing (the breakdown behind it is the cost object's scratch). With
+    // `skippable` the soft terms (length, smoothness) of a path whose violation is > 0 are
+    // left out and its cost is +inf: Deb's rules and the death penalty compare such paths by
+    // violation alone (constraints.hpp). The violation is the same bits either way.
+    virtual ConstrainedCost evaluate_constrained(std::span<const double> x,
+                                                 CostOfInfeasible need) const = 0;
 };
 
 }  // namespace starling::path_planning

@@ -42,7 +42,9 @@ class PathCostTerm {
     // grid does), so each cost object, one per thread, holds its own copies.
     virtual std::unique_ptr<PathCostTerm> clone() const = 0;
     // May this term make a path infeasible (+inf)? Hard terms are evaluated first, so an
-    // evaluation that needs only the verdict can stop at the first that says +inf.
+    // evaluation that needs only the verdict can stop at the first that says +inf, and one that
+    // needs only the violation (Deb's rules) skips the soft terms of a path that has one: a soft
+    // term adds nothing to the violation.
     virtual bool hard() const { return false; }
     // A quick test before the ground is read (the geometry has x, y, agl and the segments, not
     // z): false when the path certainly breaks this term's constraint, so that an evaluation

@@ -41,7 +41,8 @@ class ReferenceCost final : public CostModel {
     // instead of +inf, and the violation: the summed depth, in pixels, of every segment's
     // reach into a threat's collision zone (R + drone size), plus any height below 0 m.
     // Equals evaluate() and 0 on a feasible path.
-    ConstrainedCost evaluate_constrained(std::span<const double> x) const override;
+    ConstrainedCost evaluate_constrained(std::span<const double> x,
+                                         CostOfInfeasible need) const override;
 
   private:
     struct ThreatBand {
@@ -62,8 +63,10 @@ class ReferenceCost final : public CostModel {
     void load_heights(std::span<const double> x, double& altitude_cost, double& below_ground) const;
     ThreatTally threat_cost(bool stop_at_collision) const;
     double smoothness_cost() const;
-    // Both evaluate()s: breakdown null for the fast path.
-    double evaluate(std::span<const double> x, CostBreakdown* breakdown) const;
+    // Both evaluate()s: breakdown null for the fast path. With `skippable` and a breakdown, an
+    // infeasible path gets only its violation (total and relaxed total +inf, terms untouched).
+    double evaluate(std::span<const double> x, CostBreakdown* breakdown,
+                    CostOfInfeasible need) const;
 
     std::shared_ptr<const PathModel> model_;
     const Terrain* terrain_;

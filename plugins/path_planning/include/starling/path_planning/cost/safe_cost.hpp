@@ -34,7 +34,8 @@ class SafeCost final : public CostModel {
     const std::vector<TermName>& terms() const override { return names_; }
     double evaluate(std::span<const double> x) const override;
     void evaluate(std::span<const double> x, CostBreakdown& breakdown) const override;
-    ConstrainedCost evaluate_constrained(std::span<const double> x) const override;
+    ConstrainedCost evaluate_constrained(std::span<const double> x,
+                                         CostOfInfeasible need) const override;
 
   private:
     struct Slot {

@@ -12,7 +12,9 @@
 // code's death penalty). evaluate_constrained() gives the cost with each hard constraint at its
 // boundary value and the violation (how deep the path reaches into collision zones, outside the
 // height band or below the ground clearance; reference_cost.hpp and safe_cost.hpp), so the
-// constraint rules can tell a nearly flyable path from a hopeless one.
+// constraint rules can tell a nearly flyable path from a hopeless one. Under Deb's rules the
+// run asks for the violation alone of an infeasible path (CostOfInfeasible::skippable): the soft
+// terms are then left out.
 //
 // Initial distribution (initialization: problem): waypoint i of N lies at i / (N + 1) of the
 // way along the straight start-goal line, moved by a uniform offset of up to `corridor` times
@@ -50,8 +52,9 @@ class UavPathProblem {
     std::size_t dimension() const { return 3 * model_->waypoints(); }
     const Bounds& bounds() const { return bounds_; }
     double evaluate(std::span<const double> x) const { return cost_->evaluate(x); }
-    ConstrainedCost evaluate_constrained(std::span<const double> x) const {
-        return cost_->evaluate_constrained(x);
+    ConstrainedCost evaluate_constrained(std::span<const double> x,
+                                         CostOfInfeasible need = CostOfInfeasible::needed) const {
+        return cost_->evaluate_constrained(x, need);
     }
     void sample_initial(std::span<double> x, Random& rng) const;
     CostBreakdown breakdown(std::span<const double> x) const;
