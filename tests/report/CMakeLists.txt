@@ -10,6 +10,7 @@ set(report_tests
   test_starling_command   # `starling report` itself
   test_damaged_results    # the damaged runs.jsonl corpus shared with the C++ reader
   test_interactive_view   # the interactive 3D pages, in headless Chromium
+  test_parallel           # --jobs: the same report from worker processes
 )
 foreach(module IN LISTS report_tests)
   add_test(NAME "report: ${module}"

@@ -1,7 +1,7 @@
 """The interactive 3D page of each UAV problem (interactive-<problem>.html): written, linked and
-shown first by index.html, self-contained (plotly's JavaScript inside, nothing from the
-network), its hover texts right; and, in headless Chromium (Debian's chromium), rendered with
-no console error into a screenshot that is not blank and shows the paths and the threats.
+shown first by index.html, loading plotly's JavaScript from the one plotly.js beside it (nothing
+from the network), its hover texts right; and, in headless Chromium (Debian's chromium), rendered
+with no console error into a screenshot that is not blank and shows the paths and the threats.
 Without Chromium the browser tests are skipped, except under CI=true where they fail."""
 import json
 import math
@@ -79,16 +79,43 @@ class InteractivePages(unittest.TestCase):
         with open(os.path.join(self.report, "README.md"), encoding="utf-8") as f:
             self.assertIn("(interactive-hills-2.html)", f.read())
 
-    def test_page_is_self_contained(self):
-        html = self.page("interactive-hills-1.html")
-        scripts = re.findall(r"<script[^>]*>", html)
-        self.assertTrue(scripts and all("src" not in tag for tag in scripts), scripts)
-        self.assertIsNone(re.search(r"<link[^>]+href=", html))
-        # Outside the scripts (plotly.js itself names URLs in its code), nothing is fetched.
-        markup = re.sub(r"<script[^>]*>.*?</script>", "", html, flags=re.S)
-        self.assertIsNone(re.search(r"""(src|href)=["']?(https?:)?//""", markup))
-        self.assertGreater(len(html) - len(markup), 1_000_000)  # plotly.js is inside
-        self.assertIn("Plotly.newPlot", html)
+    def test_pages_load_the_one_shared_plotly_script(self):
+        script = os.path.join(self.report, "plotly.js")
+        self.assertTrue(os.path.isfile(script), "plotly.js is not in the report directory")
+        self.assertGreater(os.path.getsize(script), 1_000_000)  # plotly.js itself
+        with open(script, encoding="utf-8") as f:
+            self.assertIn("newPlot", f.read())
+        for problem in ("hills-1", "hills-2"):
+            html = self.page(f"interactive-{problem}.html")
+            scripts = re.findall(r"<script[^>]*>", html)
+            sources = [re.search(r'src="([^"]*)"', tag).group(1) for tag in scripts if "src=" in tag]
+            # One relative reference to the file beside the page: it opens from disk, in a copy
+            # of the folder too.
+            self.assertEqual(sources, ["plotly.js"], problem)
+            self.assertLess(len(html), 1_000_000, "plotly.js is embedded again")
+            self.assertIsNone(re.search(r"<link[^>]+href=", html))
+            markup = re.sub(r"<script[^>]*>.*?</script>", "", html, flags=re.S)
+            self.assertIsNone(re.search(r"""(src|href)=["']?(https?:|//|file:|/)""", markup))
+            self.assertIn("Plotly.newPlot", html)
+
+    def test_pages_written_elsewhere_have_their_script_beside_them(self):
+        out = os.path.join(self.tmp.name, "elsewhere", "report")
+        done = run_report(self.results, "--out", out, "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertTrue(os.path.isfile(os.path.join(out, "plotly.js")))
+        self.assertIn('<script src="plotly.js"', self.page_at(out, "interactive-hills-1.html"))
+        # Copied away from both, the report still has everything its pages load.
+        copy = os.path.join(self.tmp.name, "copied")
+        shutil.copytree(out, copy)
+        shutil.rmtree(os.path.dirname(out))
+        page = parse_html(os.path.join(copy, "interactive-hills-1.html"))
+        for tag, attribute, value in page.links:
+            if tag == "script":
+                self.assertTrue(os.path.isfile(os.path.join(copy, value)), value)
+
+    def page_at(self, directory, name):
+        with open(os.path.join(directory, name), encoding="utf-8") as f:
+            return f.read()
 
     def test_hover_gives_each_waypoints_height_above_ground(self):
         html = self.page("interactive-hills-1.html")

@@ -8,8 +8,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from starling_report.dependencies import require_dependencies  # noqa: E402
 
-require_dependencies()
+# Guarded: a worker process that is spawned (not forked) imports this file again as __mp_main__.
+if __name__ == "__main__":
+    require_dependencies()
 
-from starling_report.cli import main  # noqa: E402
+    from starling_report.cli import main
 
-sys.exit(main(sys.argv[1:]))
+    sys.exit(main(sys.argv[1:]))

@@ -8,10 +8,20 @@ import os
 import sys
 import traceback
 
+from .parallel import usable_cores
 from .results import ReportError, load_results
 from .starling_stats import starling_stats_markdown
 
 PROGRAM = "starling report"
+
+
+def _jobs(text):
+    """--jobs N: a whole number of worker processes, at least 1."""
+    value = int(text) if text.strip().isdigit() else 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a whole number of processes, 1 or more (1: "
+                                         f"draw the figures one after the other), got {text!r}")
+    return value
 
 
 def _parser():
@@ -29,6 +39,10 @@ def _parser():
                         help="statistics tables from `starling stats` (starling), from the "
                              "report's own code (python), or the first that works (auto, the "
                              "default)")
+    parser.add_argument("--jobs", "-j", metavar="N", type=_jobs, default=None,
+                        help="draw the figures in N worker processes (default: one per usable "
+                             f"core, here {usable_cores()}; 1: one after the other in this "
+                             "process); the report is the same for every N")
     parser.add_argument("--quiet", "-q", action="store_true",
                         help="print only warnings, errors and the path of index.html")
     return parser
@@ -71,7 +85,8 @@ def main(argv):
     apply_style()
     log = (lambda message: None) if args.quiet else (lambda message: sys.stderr.write(message + "\n"))
     try:
-        index, report = build_report(results, report_dir, args.stats, log)
+        index, report = build_report(results, report_dir, args.stats, log,
+                                     jobs=args.jobs or usable_cores())
     except OSError as e:
         _say(f"cannot write the report into {report_dir}: {e}")
         return 1

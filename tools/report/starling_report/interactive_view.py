@@ -1,7 +1,8 @@
-"""The interactive 3D page of a UAV problem: interactive-<problem>.html, one self-contained file
-(plotly's JavaScript embedded, no network at view time) showing the terrain as a surface, the
-threats as cylinders at their true heights, and the best path of each algorithm with its start
-and goal. Hovering a waypoint gives its height above ground and the least clearance over the
+"""The interactive 3D page of a UAV problem: interactive-<problem>.html, showing the terrain as a
+surface, the threats as cylinders at their true heights, and the best path of each algorithm
+with its start and goal. The pages of a report load plotly's JavaScript from one file beside
+them, plotly.js (written once per report, about 9 MB, instead of once per page), with a relative
+<script src>: they need no network and open from disk, also from a copy of the report folder. Hovering a waypoint gives its height above ground and the least clearance over the
 ground of the leg that starts there. It rotates, zooms, and each algorithm (and the threats)
 is toggled by clicking its legend entry. Built with Debian's python3-plotly."""
 import html
@@ -11,11 +12,12 @@ import os
 import numpy as np
 
 from .style import THREAT_COLOUR
-from .top_view import best_run, run_label
+from .top_view import run_label, shown_runs
 from .view_3d import _ceiling
 
 MAX_SURFACE_CELLS = 160  # per side: enough relief, a page that stays light
 MAX_LEG_SAMPLES = 4000  # points per leg at most at which its clearance is computed
+PLOTLY_SCRIPT = "plotly.js"  # beside the pages, in the report directory
 
 
 def plotly_available():
@@ -24,6 +26,18 @@ def plotly_available():
     except ImportError:
         return False
     return True
+
+
+def write_plotly_script(report_dir):
+    """Writes REPORT_DIR/plotly.js, the plotly.js of the installed plotly (Debian's
+    python3-plotly), which every interactive page loads; returns its file name."""
+    from plotly.offline import get_plotlyjs
+
+    path = os.path.join(report_dir, PLOTLY_SCRIPT)
+    with open(path + ".part", "w", encoding="utf-8") as f:
+        f.write(get_plotlyjs())
+    os.replace(path + ".part", path)  # a page never sees half a script
+    return PLOTLY_SCRIPT
 
 
 def _cell_size(scene):
@@ -86,18 +100,13 @@ def _cylinder(go, threat, low, top, colour, first):
 
 
 def interactive_view_page(results, scene, palette, report_dir, file_name):
-    """Writes REPORT_DIR/FILE_NAME; returns the algorithms drawn (label -> run), {} when no run
-    has a path (nothing is written then)."""
+    """Writes REPORT_DIR/FILE_NAME, which loads REPORT_DIR/plotly.js (write_plotly_script);
+    returns the algorithms drawn, [] when no run has a path (nothing is written then)."""
     import plotly.graph_objects as go
-    from plotly.offline import get_plotlyjs
 
-    shown = {}
-    for algorithm in results.algorithms:
-        run = best_run(results.runs_of(scene.label, algorithm))
-        if run is not None:
-            shown[algorithm] = run
+    shown = shown_runs(results, scene.label)
     if not shown:
-        return {}
+        return []
     low, high = scene.height_range
     step_x = max(1, math.ceil(len(scene.x) / MAX_SURFACE_CELLS))
     step_y = max(1, math.ceil(len(scene.y) / MAX_SURFACE_CELLS))
@@ -165,7 +174,7 @@ def interactive_view_page(results, scene, palette, report_dir, file_name):
 <head>
 <meta charset="utf-8">
 <title>{html.escape(scene.label)}: interactive 3D view</title>
-<script type="text/javascript">{get_plotlyjs()}</script>
+<script src="{PLOTLY_SCRIPT}" charset="utf-8"></script>
 <style>body {{ font-family: "DejaVu Sans", Arial, sans-serif; margin: 1em 2em; }}
 table {{ border-collapse: collapse; }} td, th {{ padding: .2em .8em; text-align: left; }}</style>
 </head>
@@ -184,4 +193,4 @@ every half terrain cell).{note}</p>
 """
     with open(os.path.join(report_dir, file_name), "w", encoding="utf-8") as f:
         f.write(page)
-    return shown
+    return list(shown)

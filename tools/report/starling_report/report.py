@@ -1,6 +1,7 @@
 """Assembles the report: figures into REPORT_DIR/figures/, then index.html and README.md with the
 experiment summary, the statistics tables and every figure with its caption."""
 import datetime
+import functools
 import json
 import math
 import os
@@ -11,18 +12,27 @@ from . import document as doc
 from .boxplot import boxplot_figure
 from .convergence import convergence_figure
 from .html_page import render_html
-from .interactive_view import interactive_view_page, plotly_available
+from .interactive_view import interactive_view_page, plotly_available, write_plotly_script
 from .markdown_page import render_markdown
+from .parallel import Job, Shared, run_jobs
 from .problem_kinds import final_error, is_uav_path, known_optimum
 from .side_view import side_view_figure
 from .starling_stats import starling_stats_markdown
 from .statistics import ALPHA, format_like, format_number, mean_text, paper_table
-from .style import Palette, safe_stem
+from .style import Palette, apply_style, safe_stem
 from .terrain import MetadataError, scene_from_metadata
-from .top_view import best_run, top_view_figure
+from .top_view import best_run, shown_runs, top_view_figure
 from .view_3d import view_3d_figure
 
 MAX_LISTED = 40  # missing cells or infeasible runs listed before "... and N more"
+
+
+def best_fitness_of(run):
+    return run.best_fitness
+
+
+def final_error_of(optima, run):
+    return final_error(run, optima[run.problem])
 
 
 class Report:
@@ -63,38 +73,77 @@ class Report:
         return values
 
     # ---- figures -------------------------------------------------------------------------
-    def draw_figures(self):
+    def draw_figures(self, jobs=1, start_method=None):
+        """Draws every figure and interactive page, with up to `jobs` worker processes. The plan
+        (file names, notices, page order) is made here in one pass; each step's follow-up runs
+        in plan order once its figure is drawn, so that the report does not depend on `jobs`."""
+        steps = self.plan_figures()  # [(Job or None, then)]
+        pending = iter(steps)
+
+        def done(index, value):
+            # The steps without a job (notices) up to this job's step, then the job's own.
+            for job, then in pending:
+                if job is None:
+                    then()
+                    continue
+                then(value)
+                return
+
+        run_jobs([job for job, _ in steps if job is not None], jobs,
+                 shared={"results": self.results}, on_done=done, initialiser=apply_style,
+                 start_method=start_method)
+        for _, then in pending:  # the notices after the last job
+            then()
+
+    def plan_figures(self):
+        """The figures and pages in page order, as steps (job, then): a Job draws a figure in a
+        worker and then(value) follows its result up here (keeps the FigureFile, logs); a step
+        without a job (None) only has then(), which adds a notice. File names (stems) are given
+        out here, in the order of the steps."""
         r, palette = self.results, self.palette
-        convergence = [
-            convergence_figure(r, palette, self.problems, "iteration", self.report_dir,
-                               self._stem("convergence-iterations")),
-            convergence_figure(r, palette, self.problems, "evaluations", self.report_dir,
-                               self._stem("convergence-evaluations")),
-        ]
+        results = Shared("results")
+        steps = []
+
+        def figure(function, *args, then=None):
+            def keep(value):
+                self._keep(value)
+                if then is not None:
+                    then(value)
+            steps.append((Job(function, args), keep))
+
+        def notice(text):
+            steps.append((None, lambda: self.notices.append(text)))
+
+        convergence = []
+        kinds = [("iteration", "convergence-iterations", None),
+                 ("evaluations", "convergence-evaluations", None)]
         if self.optima:
-            convergence.append(convergence_figure(
-                r, palette, list(self.optima), "evaluations", self.report_dir,
-                self._stem("error-convergence-evaluations"), optimum=self.optima))
-        for f in convergence:
-            self._keep(f)
-        if not any(convergence):
-            self.notices.append("No run has a convergence trace: the convergence figures are "
-                                "left out.")
-        self._keep(boxplot_figure(
-            r, palette, self.problems, lambda run: run.best_fitness, self.report_dir,
-            self._stem("boxplot-fitness"), "Final best fitness",
-            "Final best fitness of every run, per problem and algorithm (box: quartiles, line: "
-            "median, whiskers: 1.5 × IQR, dots: outliers). (+k ∞) under an algorithm: k runs "
-            "without a finite value, which are not drawn."))
+            kinds.append(("evaluations", "error-convergence-evaluations", self.optima))
+        for axis, stem, optimum in kinds:
+            problems = self.problems if optimum is None else list(optimum)
+            figure(convergence_figure, results, palette, problems, axis, self.report_dir,
+                   self._stem(stem), optimum, then=convergence.append)
+
+        def convergence_notice():
+            if not any(convergence):
+                self.notices.append("No run has a convergence trace: the convergence figures "
+                                    "are left out.")
+        steps.append((None, convergence_notice))
+        figure(boxplot_figure, results, palette, self.problems, best_fitness_of,
+               self.report_dir, self._stem("boxplot-fitness"), "Final best fitness",
+               "Final best fitness of every run, per problem and algorithm (box: quartiles, line: "
+               "median, whiskers: 1.5 × IQR, dots: outliers). (+k ∞) under an algorithm: k runs "
+               "without a finite value, which are not drawn.")
         if self.optima:
-            self._keep(boxplot_figure(
-                r, palette, list(self.optima), lambda run: final_error(run, self.optima[run.problem]),
-                self.report_dir, self._stem("boxplot-error"), "Final error  f − f*",
-                "Final error to the known optimum of every run (log scale; errors below 1e-8 "
-                "count as 0 and are not drawn on the log axis; (+k ∞): k runs without a finite "
-                "value).", log_scale=True))
+            figure(boxplot_figure, results, palette, list(self.optima),
+                   functools.partial(final_error_of, self.optima), self.report_dir,
+                   self._stem("boxplot-error"), "Final error  f − f*",
+                   "Final error to the known optimum of every run (log scale; errors below 1e-8 "
+                   "count as 0 and are not drawn on the log axis; (+k ∞): k runs without a finite "
+                   "value).", True)
         self.path_figures = []  # (problem, [FigureFile])
         self.interactive_views = []  # (problem, page file, [algorithm])
+        plotly_said = False  # the shared script planned, or its absence noticed
         for p in self.problems:
             info = r.problem_info[p]
             if not is_uav_path(info):
@@ -102,37 +151,43 @@ class Report:
             try:
                 scene = scene_from_metadata(p, info.metadata, info.file)
             except MetadataError as e:
-                self.notices.append(f"{e}; the path figures of {p} are left out.")
+                notice(f"{e}; the path figures of {p} are left out.")
+                continue
+            top_stem = self._stem(f"topview-{p}")
+            shown = shown_runs(r, p)
+            if not shown:
+                notice(f"No run of problem {p} has a path in its solution: its path figures "
+                       f"are left out.")
                 continue
             drawn = []
-            top, shown = top_view_figure(r, scene, palette, self.report_dir,
-                                         self._stem(f"topview-{p}"))
-            if top is None:
-                self.notices.append(f"No run of problem {p} has a path in its solution: its "
-                                    f"path figures are left out.")
-                continue
-            drawn.append(self._keep(top))
+            self.path_figures.append((p, drawn))
+            figure(top_view_figure, results, scene, palette, self.report_dir, top_stem,
+                   then=drawn.append)
             overall = best_run(list(shown.values()))
             colour, marker = palette.colour(overall.algorithm), palette.marker(overall.algorithm)
-            drawn.append(self._keep(view_3d_figure(scene, overall, colour, marker,
-                                                   self.report_dir, self._stem(f"view3d-{p}"))))
-            drawn.append(self._keep(side_view_figure(scene, overall, colour, marker,
-                                                     self.report_dir, self._stem(f"side-{p}"))))
-            self.path_figures.append((p, drawn))
-            self.draw_interactive_view(p, scene)
+            figure(view_3d_figure, scene, overall, colour, marker, self.report_dir,
+                   self._stem(f"view3d-{p}"), then=drawn.append)
+            figure(side_view_figure, scene, overall, colour, marker, self.report_dir,
+                   self._stem(f"side-{p}"), then=drawn.append)
+            if not plotly_available():
+                if not plotly_said:
+                    notice("The interactive 3D views need plotly (apt-get install "
+                           "python3-plotly): they are left out.")
+                    plotly_said = True
+                continue
+            if not plotly_said:  # plotly.js once for all the pages, which load it
+                steps.append((Job(write_plotly_script, (self.report_dir,)),
+                              lambda name: self.log(f"wrote {os.path.join(self.report_dir, name)}")))
+                plotly_said = True
+            page = f"interactive-{self._stem(p)}.html"
 
-    def draw_interactive_view(self, problem, scene):
-        """interactive-<problem>.html, when Debian's python3-plotly is there."""
-        if not plotly_available():
-            if not self.notices or "python3-plotly" not in self.notices[-1]:
-                self.notices.append("The interactive 3D views need plotly (apt-get install "
-                                    "python3-plotly): they are left out.")
-            return
-        page = f"interactive-{self._stem(problem)}.html"
-        shown = interactive_view_page(self.results, scene, self.palette, self.report_dir, page)
-        if shown:
-            self.interactive_views.append((problem, page, list(shown)))
-            self.log(f"wrote {os.path.join(self.report_dir, page)}")
+            def page_written(algorithms, problem=p, page=page):
+                if algorithms:
+                    self.interactive_views.append((problem, page, list(algorithms)))
+                    self.log(f"wrote {os.path.join(self.report_dir, page)}")
+            steps.append((Job(interactive_view_page, (results, scene, palette, self.report_dir,
+                                                       page)), page_written))
+        return steps
 
     def interactive_blocks(self):
         if not self.interactive_views:
@@ -144,7 +199,7 @@ class Report:
                 f"terrain, threats at their true heights and the best path of "
                 f"{', '.join(algorithms)}; drag to rotate, scroll to zoom, click a legend entry "
                 f"to hide or show an algorithm; hover a waypoint for its height above ground "
-                f"and its leg's least clearance (a self-contained page, no network needed).",
+                f"and its leg's least clearance (no network needed).",
                 inline=k == 0))
         return blocks
 
@@ -341,9 +396,9 @@ class Report:
         return blocks
 
     # ---- the whole -----------------------------------------------------------------------
-    def write(self, now=None):
+    def write(self, now=None, jobs=1, start_method=None):
         os.makedirs(self.report_dir, exist_ok=True)
-        self.draw_figures()
+        self.draw_figures(jobs, start_method)
         name = str(self.results.experiment.get("name") or os.path.basename(self.results.directory))
         title = f"Experiment report: {name}"
         blocks = [doc.Heading(1, title)]
@@ -424,7 +479,8 @@ def _elapsed(started, finished):
     return f"{hours} h {minutes:02d} min {s:02d} s" if hours else f"{minutes} min {s:02d} s"
 
 
-def build_report(results, report_dir, stats_mode="auto", log=None):
-    """Writes the report; returns (path of index.html, the Report)."""
+def build_report(results, report_dir, stats_mode="auto", log=None, jobs=1, start_method=None):
+    """Writes the report, drawing the figures with up to `jobs` worker processes; returns (path
+    of index.html, the Report)."""
     report = Report(results, report_dir, stats_mode, log)
-    return report.write(), report
+    return report.write(jobs=jobs, start_method=start_method), report

@@ -21,6 +21,17 @@ def best_run(runs):
     return min(candidates, key=lambda r: (not r.feasible, r.best_fitness, r.run))
 
 
+def shown_runs(results, label):
+    """algorithm -> the run drawn for it (best_run) on problem `label`, in the experiment's
+    algorithm order; the algorithms without a path are left out."""
+    shown = {}
+    for algorithm in results.algorithms:
+        run = best_run(results.runs_of(label, algorithm))
+        if run is not None:
+            shown[algorithm] = run
+    return shown
+
+
 def run_label(run):
     if not run.finite:
         return "no finite fitness"
@@ -96,14 +107,10 @@ def _include_paths(ax, paths):
 
 
 def top_view_figure(results, scene, palette, report_dir, stem):
-    """Returns (FigureFile, shown) where shown maps algorithm -> run drawn; None without paths."""
-    shown = {}
-    for algorithm in results.algorithms:
-        run = best_run(results.runs_of(scene.label, algorithm))
-        if run is not None:
-            shown[algorithm] = run
+    """The FigureFile, with the runs of shown_runs; None when no run has a path."""
+    shown = shown_runs(results, scene.label)
     if not shown:
-        return None, {}
+        return None
     x_extent = scene.x[-1] - scene.x[0]
     y_extent = scene.y[-1] - scene.y[0]
     ratio = y_extent / x_extent if x_extent > 0 else 1.0
@@ -137,4 +144,4 @@ def top_view_figure(results, scene, palette, report_dir, stem):
                f"distance); start ○ and goal ★. The legend gives each path's fitness.")
     if scene.xy_unit == "px":
         caption += " Reference mode: x and y are DEM pixels, heights in metres."
-    return save_figure(figure, report_dir, stem, caption, "paths"), shown
+    return save_figure(figure, report_dir, stem, caption, "paths")
