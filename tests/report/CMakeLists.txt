@@ -11,6 +11,7 @@ set(report_tests
   test_damaged_results    # the damaged runs.jsonl corpus shared with the C++ reader
   test_interactive_view   # the interactive 3D pages, in headless Chromium
   test_parallel           # --jobs: the same report from worker processes
+  test_figure_files       # the cheaper ways of drawing give the same pictures
 )
 foreach(module IN LISTS report_tests)
   add_test(NAME "report: ${module}"

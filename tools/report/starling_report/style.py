@@ -3,11 +3,20 @@ import os
 from dataclasses import dataclass
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
+from PIL import Image, PngImagePlugin  # noqa: E402 (Debian's python3-pil, which matplotlib uses)
 
 DPI = 150
+# The parts of a PDF drawn as an image (the top view's shaded relief, the 3D view's terrain
+# surface) have the PNG's resolution; all else in a PDF is vector graphics.
+PDF_RASTER_DPI = DPI
+# zlib level of the PNGs: matplotlib's default (6) spent 0.1-0.3 s per figure compressing, level 3
+# takes half of that; written as RGB (the figures are opaque), they stay as small as before.
+PNG_COMPRESSION = 3
 
 # One colour and marker per algorithm, in the experiment's order, in every figure. Saturated and
 # dark enough to read over the (lightened) terrain; no pure red, which marks threats.
@@ -71,14 +80,34 @@ def safe_stem(text):
     return cleaned.strip("._") or "x"
 
 
+def write_png(figure, path):
+    """The picture of figure.savefig(path, dpi=DPI), pixel for pixel, written as an RGB PNG when
+    every pixel is opaque (a quarter less to compress and to store than matplotlib's RGBA),
+    at zlib level PNG_COMPRESSION."""
+    if figure.dpi != DPI:
+        figure.set_dpi(DPI)
+    canvas = figure.canvas if isinstance(figure.canvas, FigureCanvasAgg) else FigureCanvasAgg(figure)
+    canvas.draw()  # runs the layout engine first, as savefig does
+    rgba = np.asarray(canvas.buffer_rgba())
+    image = Image.fromarray(rgba[..., :3].copy() if rgba[..., 3].min() == 255 else rgba.copy())
+    info = PngImagePlugin.PngInfo()
+    info.add_text("Software", f"Matplotlib version{matplotlib.__version__}, https://matplotlib.org/")
+    image.save(path, format="png", dpi=(DPI, DPI), pnginfo=info, compress_level=PNG_COMPRESSION)
+
+
 def save_figure(figure, report_dir, stem, caption, section):
     """Writes figures/<stem>.png (150 dpi) and .pdf and closes the figure."""
     folder = os.path.join(report_dir, "figures")
     os.makedirs(folder, exist_ok=True)
     png = os.path.join("figures", stem + ".png")
     pdf = os.path.join("figures", stem + ".pdf")
-    figure.savefig(os.path.join(report_dir, png), dpi=DPI)
-    figure.savefig(os.path.join(report_dir, pdf))
+    write_png(figure, os.path.join(report_dir, png))
+    if figure.get_layout_engine() is not None:
+        # The PDF keeps the PNG's layout: laying the figure out again at the PDF's 72 dpi took
+        # a third of the PDF's time, and only moved its parts by a point or so (the top view's
+        # colour bar by a few) away from where the PNG has them.
+        figure.set_layout_engine("none")
+    figure.savefig(os.path.join(report_dir, pdf), dpi=PDF_RASTER_DPI)
     width, height = (round(v * DPI) for v in figure.get_size_inches())
     plt.close(figure)
     return FigureFile(stem, png, pdf, width, height, caption, section)

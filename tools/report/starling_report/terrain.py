@@ -96,6 +96,17 @@ def _axis(values, where):
     return axis
 
 
+def _plain_heights(rows):
+    """The grid as an array when every height is a finite int or float within NO_DATA_BEYOND
+    (the usual case, at numpy's speed), else None."""
+    if any(type(v) not in (int, float) for row in rows for v in row):
+        return None
+    height = np.array(rows, dtype=float)
+    if not np.all(np.abs(height) <= NO_DATA_BEYOND):  # also false for inf and NaN
+        return None
+    return height
+
+
 def scene_from_metadata(label, metadata, source):
     """Builds the Scene of a uav-path problem; source names the file in messages."""
     where = f"{source}: metadata"
@@ -108,17 +119,20 @@ def scene_from_metadata(label, metadata, source):
     if not isinstance(rows, list) or len(rows) != len(y):
         raise MetadataError(f"{where}.terrain.height must have one row per terrain.y value "
                             f"({len(y)}), got {len(rows) if isinstance(rows, list) else rows!r}")
-    height = np.empty((len(y), len(x)))
     for j, row in enumerate(rows):
         if not isinstance(row, list) or len(row) != len(x):
             raise MetadataError(f"{where}.terrain.height[{j}] must have {len(x)} values "
                                 f"(one per terrain.x)")
-        for i, v in enumerate(row):
-            if v is None:
-                height[j, i] = np.nan  # no data
-            else:
-                value = _number(v, f"{where}.terrain.height[{j}][{i}]")
-                height[j, i] = value if abs(value) <= NO_DATA_BEYOND else np.nan
+    height = _plain_heights(rows)
+    if height is None:  # no-data cells, or a value to name in a message: cell by cell
+        height = np.empty((len(y), len(x)))
+        for j, row in enumerate(rows):
+            for i, v in enumerate(row):
+                if v is None:
+                    height[j, i] = np.nan  # no data
+                else:
+                    value = _number(v, f"{where}.terrain.height[{j}][{i}]")
+                    height[j, i] = value if abs(value) <= NO_DATA_BEYOND else np.nan
     if x[0] > x[-1]:
         x, height = x[::-1], height[:, ::-1]
     if y[0] > y[-1]:

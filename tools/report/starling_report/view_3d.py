@@ -6,11 +6,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib import cm
 from matplotlib import colors as mcolors
+from mpl_toolkits.mplot3d import art3d
 
 from .style import THREAT_COLOUR, save_figure
 from .terrain import terrain_colormap
 
-MAX_SURFACE_CELLS = 90  # per side; the PDF stays small and matplotlib fast
+MAX_SURFACE_CELLS = 90  # per side; matplotlib stays fast
 
 
 def _ceiling(scene, path):
@@ -19,6 +20,26 @@ def _ceiling(scene, path):
     highest = np.nanmax(path["amsl"]) if np.any(np.isfinite(path["amsl"])) else high
     top = max(float(highest), high + scene.altitude_max)
     return top + 0.08 * (top - low)
+
+
+def terrain_surface(ax, x, y, z, face_colours, **properties):
+    """What ax.plot_surface(X, Y, Z, facecolors=face_colours, rcount=len(y), ccount=len(x),
+    shade=False, **properties) draws (one quad per grid cell, coloured by its lower-left corner,
+    the same vertex order), built with numpy instead of plot_surface's Python loop over the
+    cells, which took a quarter of the figure's time."""
+    grid_x, grid_y = np.meshgrid(x, y)
+    corners = []
+    for a in (grid_x, grid_y, z):
+        corners.append(np.stack([a[:-1, :-1], a[:-1, 1:], a[1:, 1:], a[1:, :-1]], axis=-1))
+    quads = np.stack(corners, axis=-1).reshape(-1, 4, 3)
+    colours = np.asarray(face_colours)[:-1, :-1].reshape(-1, np.shape(face_colours)[-1])
+    had_data = ax.has_data()
+    surface = art3d.Poly3DCollection(quads, **properties)
+    surface.set_facecolors(colours)
+    surface.set_edgecolors(colours)
+    ax.add_collection(surface)
+    ax.auto_scale_xyz(grid_x, grid_y, z, had_data)
+    return surface
 
 
 def view_3d_figure(scene, run, colour, marker, report_dir, stem):
@@ -31,15 +52,17 @@ def view_3d_figure(scene, run, colour, marker, report_dir, stem):
     xs, ys = scene.x[::step_x], scene.y[::step_y]
     z = scene.height[::step_y, ::step_x]
     z = np.where(np.isfinite(z), z, low)
-    grid_x, grid_y = np.meshgrid(xs, ys)
     light = mcolors.LightSource(azdeg=315, altdeg=45)
     faces = light.shade(z, cmap=cmap, norm=norm, blend_mode="soft",
                         vert_exag=0.12 * max(xs[-1] - xs[0], ys[-1] - ys[0], 1e-9) / (high - low))
 
     figure = plt.figure(figsize=(7.6, 5.8))
     ax = figure.add_subplot(projection="3d", computed_zorder=False)
-    ax.plot_surface(grid_x, grid_y, z, facecolors=faces, linewidth=0, antialiased=False,
-                    shade=False, rcount=len(ys), ccount=len(xs), zorder=1)
+    surface = terrain_surface(ax, xs, ys, z, faces, linewidth=0, antialiased=False, zorder=1)
+    # In the PDF the terrain surface is an image (at style.PDF_RASTER_DPI) while the threats, the
+    # path, the text and the axes stay vector graphics: its thousands of tiny vector faces made
+    # the PDF slow to write and to display, for nothing that the image does not show.
+    surface.set_rasterized(True)
     ceiling = _ceiling(scene, path)
     theta = np.linspace(0, 2 * math.pi, 48)
     for t in scene.threats:
