@@ -1,7 +1,8 @@
 """The shortcuts that make the figures cheaper draw the same pictures: write_png gives savefig's
 pixels (as RGB), the 3D terrain surface built with numpy is plot_surface's, the 3D view's PDF
-holds the surface as an image, and the terrain grid read at numpy's speed is the one read cell
-by cell, with the same messages for bad cells."""
+holds the surface as an image, the shaded relief has an alpha channel only where needed, and the
+terrain grid read at numpy's speed is the one read cell by cell, with the same messages for bad
+cells."""
 import math
 import os
 import tempfile
@@ -10,6 +11,7 @@ import unittest
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.colors  # noqa: E402
 import matplotlib.image  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
@@ -19,7 +21,8 @@ import fixtures  # noqa: E402
 from report_checks import figures_of, run_report  # noqa: E402
 
 from starling_report.style import DPI, apply_style, write_png  # noqa: E402
-from starling_report.terrain import MetadataError, scene_from_metadata  # noqa: E402
+from starling_report.terrain import (MetadataError, scene_from_metadata,  # noqa: E402
+                                     shaded_relief, terrain_colormap)
 from starling_report.view_3d import terrain_surface  # noqa: E402
 
 
@@ -94,6 +97,21 @@ class FigureFiles(unittest.TestCase):
         # The side view has nothing rasterised: its PDF is all vector graphics.
         with open(os.path.join(report, kinds["side"]["pdf"]), "rb") as f:
             self.assertNotIn(b"/Subtype /Image", f.read())
+
+
+class ShadedRelief(unittest.TestCase):
+    def scene(self, heights):
+        return scene_from_metadata("p", metadata(heights), "p.json")
+
+    def test_opaque_without_no_data_transparent_where_there_is(self):
+        norm = matplotlib.colors.Normalize(vmin=0.0, vmax=10.0)
+        cmap = terrain_colormap()
+        full = shaded_relief(self.scene([[1, 2, 3], [4, 5, 6]]), cmap, norm)
+        self.assertEqual(full.shape, (2, 3, 3))  # RGB: nothing to mask
+        holed = shaded_relief(self.scene([[1, 2, 3], [4, None, 6]]), cmap, norm)
+        self.assertEqual(holed.shape, (2, 3, 4))
+        self.assertEqual(holed[1, 1, 3], 0.0)
+        self.assertTrue(np.all(np.delete(holed[..., 3].ravel(), 4) == 1.0))
 
 
 def metadata(heights):

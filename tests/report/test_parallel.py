@@ -216,7 +216,9 @@ class JobRunner(unittest.TestCase):
     def test_values_and_follow_ups_come_in_job_order(self):
         # The first job takes longest: with 3 workers the others finish before it.
         jobs = [parallel.Job(slow_square, (k, 0.4 if k == 0 else 0.0)) for k in range(6)]
-        for workers in (1, 3):
+        # Costs that have the workers start them last to first.
+        costed = [parallel.Job(slow_square, (k, 0.0), cost=k) for k in range(6)]
+        for workers, jobs in ((1, jobs), (3, jobs), (3, costed)):
             seen = []
             values = parallel.run_jobs(jobs, workers,
                                        on_done=lambda index, value: seen.append((index, value)))

@@ -36,9 +36,12 @@ def default_start_method():
 class Job:
     """function(*args) in a worker; function and args must pickle (module-level functions,
     functools.partial of them, plain data) so that spawned workers can run it too. An argument
-    Shared(name) stands for run_jobs' shared[name], which is not pickled for each job."""
+    Shared(name) stands for run_jobs' shared[name], which is not pickled for each job. cost:
+    roughly how long it takes, relative to the others; the costly jobs are started first, so
+    that no worker is left with a long one at the end while the others wait."""
     function: object
     args: tuple = ()
+    cost: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -127,9 +130,11 @@ def run_jobs(jobs, workers=1, shared=None, on_done=None, initialiser=None, start
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
                                initializer=_start_worker, initargs=(initialiser, shared))
     try:
-        futures = [pool.submit(_run, job) for job in jobs]
-        for index, future in enumerate(futures):
-            take(index, future.result(), remote=True)
+        futures = {}
+        for index in sorted(range(len(jobs)), key=lambda k: -jobs[k].cost):  # stable
+            futures[index] = pool.submit(_run, jobs[index])
+        for index in range(len(jobs)):
+            take(index, futures[index].result(), remote=True)
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
     return values

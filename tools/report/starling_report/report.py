@@ -27,6 +27,12 @@ from .view_3d import view_3d_figure
 MAX_LISTED = 40  # missing cells or infeasible runs listed before "... and N more"
 
 
+# Seconds of a figure of each kind for the 8 problems of the paper's Table 1, PNG and PDF: which
+# figures the workers start first (parallel.Job.cost).
+FIGURE_COST = {convergence_figure: 1.5, boxplot_figure: 1.2, top_view_figure: 0.8,
+               view_3d_figure: 0.7, side_view_figure: 0.3}
+
+
 def best_fitness_of(run):
     return run.best_fitness
 
@@ -109,7 +115,7 @@ class Report:
                 self._keep(value)
                 if then is not None:
                     then(value)
-            steps.append((Job(function, args), keep))
+            steps.append((Job(function, args, FIGURE_COST.get(function, 1.0)), keep))
 
         def notice(text):
             steps.append((None, lambda: self.notices.append(text)))
@@ -176,7 +182,7 @@ class Report:
                     plotly_said = True
                 continue
             if not plotly_said:  # plotly.js once for all the pages, which load it
-                steps.append((Job(write_plotly_script, (self.report_dir,)),
+                steps.append((Job(write_plotly_script, (self.report_dir,), 0.1),
                               lambda name: self.log(f"wrote {os.path.join(self.report_dir, name)}")))
                 plotly_said = True
             page = f"interactive-{self._stem(p)}.html"
@@ -186,7 +192,7 @@ class Report:
                     self.interactive_views.append((problem, page, list(algorithms)))
                     self.log(f"wrote {os.path.join(self.report_dir, page)}")
             steps.append((Job(interactive_view_page, (results, scene, palette, self.report_dir,
-                                                       page)), page_written))
+                                                       page), 0.2), page_written))
         return steps
 
     def interactive_blocks(self):

@@ -170,7 +170,10 @@ def terrain_colormap():
 
 
 def shaded_relief(scene, cmap, norm):
-    """RGB image of the terrain coloured by height and lit from the north-west (hillshade).
+    """RGB image of the terrain coloured by height and lit from the north-west (hillshade), with
+    an alpha channel (0 where the terrain has no data) only when some cell has no data: an
+    opaque image without one is drawn the same, and a PDF holds it without a transparency mask
+    (which took a sixth of the top view's PDF time to write).
 
     The vertical exaggeration is chosen from the map's extent so that the relief reads the same
     whether x/y are metres or DEM pixels."""
@@ -185,8 +188,10 @@ def shaded_relief(scene, cmap, norm):
     # Rows run south to north here, the image is drawn with origin='lower': flip for the light.
     rgb = light.shade(fill[::-1], cmap=cmap, norm=norm, vert_exag=exaggeration, dx=dx, dy=dy,
                       blend_mode="soft")[::-1]
-    rgba = np.array(rgb)
-    if rgba.shape[-1] == 3:
-        rgba = np.concatenate([rgba, np.ones(rgba.shape[:2] + (1,))], axis=-1)
-    rgba[~np.isfinite(height), 3] = 0.0
+    rgb = np.array(rgb)[..., :3]
+    no_data = ~np.isfinite(height)
+    if not no_data.any():
+        return rgb
+    rgba = np.concatenate([rgb, np.ones(rgb.shape[:2] + (1,))], axis=-1)
+    rgba[no_data, 3] = 0.0
     return rgba
