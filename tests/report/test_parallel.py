@@ -142,7 +142,8 @@ class FailureInAWorker(unittest.TestCase):
         original = report_module.side_view_figure
         report_module.side_view_figure = failing_side_view
         try:
-            status, message = self.run_main("--jobs", "2", "--out", os.path.join(self.tmp.name, "a"))
+            status, message = self.run_main("--jobs", "2",
+                                            "--out", os.path.join(self.tmp.name, "a"))
             status_1, message_1 = self.run_main("--jobs", "1",
                                                 "--out", os.path.join(self.tmp.name, "b"))
             status_debug, message_debug = self.run_main(
@@ -249,6 +250,33 @@ class JobRunner(unittest.TestCase):
             if workers > 1:
                 self.assertIsInstance(raised.exception.__cause__, parallel.WorkerTraceback)
                 self.assertIn("in fail", str(raised.exception.__cause__))
+
+    def test_meanwhile_runs_here_and_is_replayed_after_the_jobs(self):
+        jobs = [parallel.Job(warn_and_return, (f"job {k}",)) for k in range(3)]
+        for workers in (1, 2):
+            ran_in = []
+
+            def meanwhile():
+                ran_in.append(os.getpid())
+                warnings.warn("meanwhile", UserWarning)
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                values = parallel.run_jobs(jobs, workers, meanwhile=meanwhile)
+            self.assertEqual(values, ["job 0", "job 1", "job 2"])
+            self.assertEqual(ran_in, [os.getpid()])
+            self.assertEqual([str(w.message) for w in caught],
+                             ["job 0", "job 1", "job 2", "meanwhile"], f"{workers} workers")
+
+    def test_a_jobs_error_comes_before_meanwhiles(self):
+        def meanwhile():
+            raise KeyError("meanwhile")
+        for workers in (1, 2):
+            failing = [parallel.Job(fail, ("job",)), parallel.Job(slow_square, (1, 0.0))]
+            with self.assertRaises(ValueError):
+                parallel.run_jobs(failing, workers, meanwhile=meanwhile)
+            with self.assertRaises(KeyError):
+                parallel.run_jobs([parallel.Job(slow_square, (1, 0.0))] * 2, workers,
+                                  meanwhile=meanwhile)
 
     def test_shared_objects_reach_the_workers(self):
         big = list(range(1000))

@@ -95,13 +95,16 @@ def _replay(outcome, registry):
         warnings.warn_explicit(message, category, filename, lineno, registry=registry)
 
 
-def run_jobs(jobs, workers=1, shared=None, on_done=None, initialiser=None, start_method=None):
+def run_jobs(jobs, workers=1, shared=None, on_done=None, initialiser=None, start_method=None,
+             meanwhile=None):
     """Runs the jobs with up to `workers` processes (1: here, one after the other) and returns
     their values in job order. shared: name -> object for the jobs' Shared arguments (given to
     each worker once: inherited when forked, pickled when spawned). on_done(index, value) is
     called in job order as soon as a job and all the jobs before it are done (the report logs
     its files there). initialiser() runs first in each worker. The first failed job's exception
-    is raised here and the jobs not yet started are cancelled."""
+    is raised here and the jobs not yet started are cancelled. meanwhile(), when given, runs in
+    this process while the workers draw, with its warnings and its error (raised only if no job
+    failed) replayed after the jobs', as if it had run after them."""
     global _shared
     shared = dict(shared or {})
     registry = {}  # one "default" warning registry for all jobs, as in a single process
@@ -113,18 +116,27 @@ def run_jobs(jobs, workers=1, shared=None, on_done=None, initialiser=None, start
             if remote:
                 raise outcome.error from WorkerTraceback(outcome.error_trace)
             raise outcome.error
+        if index is None:  # meanwhile's
+            return
         values.append(outcome.value)
         if on_done is not None:
             on_done(index, outcome.value)
 
+    def take_meanwhile(outcome):
+        if outcome is not None:
+            take(None, outcome, remote=False)
+
+    side_job = Job(meanwhile) if meanwhile is not None else None
     workers = max(1, min(int(workers), len(jobs)))
     if workers == 1:
+        side = _run(side_job) if side_job else None
         saved, _shared = _shared, shared
         try:
             for index, job in enumerate(jobs):
                 take(index, _run(job), remote=False)
         finally:
             _shared = saved
+        take_meanwhile(side)
         return values
     context = multiprocessing.get_context(start_method or default_start_method())
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
@@ -133,8 +145,10 @@ def run_jobs(jobs, workers=1, shared=None, on_done=None, initialiser=None, start
         futures = {}
         for index in sorted(range(len(jobs)), key=lambda k: -jobs[k].cost):  # stable
             futures[index] = pool.submit(_run, jobs[index])
+        side = _run(side_job) if side_job else None
         for index in range(len(jobs)):
             take(index, futures[index].result(), remote=True)
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
+    take_meanwhile(side)
     return values

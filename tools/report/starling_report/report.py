@@ -79,10 +79,11 @@ class Report:
         return values
 
     # ---- figures -------------------------------------------------------------------------
-    def draw_figures(self, jobs=1, start_method=None):
+    def draw_figures(self, jobs=1, start_method=None, meanwhile=None):
         """Draws every figure and interactive page, with up to `jobs` worker processes. The plan
         (file names, notices, page order) is made here in one pass; each step's follow-up runs
-        in plan order once its figure is drawn, so that the report does not depend on `jobs`."""
+        in plan order once its figure is drawn, so that the report does not depend on `jobs`.
+        meanwhile() runs here while the workers draw (parallel.run_jobs)."""
         steps = self.plan_figures()  # [(Job or None, then)]
         pending = iter(steps)
 
@@ -97,7 +98,7 @@ class Report:
 
         run_jobs([job for job, _ in steps if job is not None], jobs,
                  shared={"results": self.results}, on_done=done, initialiser=apply_style,
-                 start_method=start_method)
+                 start_method=start_method, meanwhile=meanwhile)
         for _, then in pending:  # the notices after the last job
             then()
 
@@ -404,15 +405,18 @@ class Report:
     # ---- the whole -----------------------------------------------------------------------
     def write(self, now=None, jobs=1, start_method=None):
         os.makedirs(self.report_dir, exist_ok=True)
-        self.draw_figures(jobs, start_method)
+        tables = []
+
+        def make_tables():  # in this process, while the workers draw the figures
+            tables.extend(self.experiment_blocks() + self.statistics_blocks())
+        self.draw_figures(jobs, start_method, meanwhile=make_tables)
         name = str(self.results.experiment.get("name") or os.path.basename(self.results.directory))
         title = f"Experiment report: {name}"
         blocks = [doc.Heading(1, title)]
         blocks.append(doc.Paragraph(f"Results directory: `{os.path.abspath(self.results.directory)}`."))
         blocks += self.notice_blocks(self.results.warnings)
         blocks += self.interactive_blocks()  # the report opens on the 3D view
-        blocks += self.experiment_blocks()
-        blocks += self.statistics_blocks()
+        blocks += tables  # the experiment, then the statistics
         blocks += self.figure_blocks()
         now = now or datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
         footer = (f"Written by `starling report` on {now}. Every figure is in figures/ as PNG "

@@ -15,7 +15,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats as scipy_stats
 
 ALPHA = 0.05
 
@@ -64,6 +63,8 @@ def paired_t_test(reference, other, alpha=ALPHA):
         if differences[0] == 0:
             return "N", 1.0
         return ("D+" if differences[0] < 0 else "D-"), 0.0
+    from scipy import stats as scipy_stats  # here: the figures' workers need none of it
+
     p_value = float(scipy_stats.ttest_rel(a, b).pvalue)
     if not p_value < alpha:
         return "N", p_value
