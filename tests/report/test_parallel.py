@@ -209,6 +209,17 @@ def fail(text, seconds=0.0):
     raise ValueError(text)
 
 
+class TwoPartError(Exception):
+    """Pickles, but does not unpickle (its __init__ wants two arguments, args holds one)."""
+
+    def __init__(self, first, second):
+        super().__init__(f"{first} and {second}")
+
+
+def fail_unpicklably():
+    raise TwoPartError("this", "that")
+
+
 def shared_length(values):
     return len(values)
 
@@ -277,6 +288,14 @@ class JobRunner(unittest.TestCase):
             with self.assertRaises(KeyError):
                 parallel.run_jobs([parallel.Job(slow_square, (1, 0.0))] * 2, workers,
                                   meanwhile=meanwhile)
+
+    def test_an_error_that_cannot_come_back_as_it_is_comes_back_named(self):
+        jobs = [parallel.Job(fail_unpicklably), parallel.Job(slow_square, (1, 0.0))]
+        with self.assertRaises(TwoPartError):
+            parallel.run_jobs(jobs, 1)
+        with self.assertRaises(RuntimeError) as raised:
+            parallel.run_jobs(jobs, 2)
+        self.assertEqual(str(raised.exception), "TwoPartError: this and that")
 
     def test_shared_objects_reach_the_workers(self):
         big = list(range(1000))

@@ -6,11 +6,13 @@ failed raises its exception here, as if the jobs had run one after the other.
 Workers are forked where the platform allows it (Linux): a forked worker starts in a few
 milliseconds with matplotlib already imported, the style already applied and the results already
 loaded (shared copy-on-write, nothing pickled), and it is safe here because the parent has drawn
-no figure yet, uses the headless Agg backend (no GUI event loop, no thread of matplotlib's own)
-and holds no lock that a worker would need. Elsewhere (macOS, Windows) workers are spawned: a
+no figure yet, uses the headless Agg backend (no GUI event loop, no thread of matplotlib's own),
+forks all its workers before the pool starts its own thread, and holds no lock that a worker
+would need (numpy's BLAS threads are fork-aware). Elsewhere (macOS, Windows) workers are spawned: a
 fresh interpreter that imports the package and receives the shared state pickled once."""
 import multiprocessing
 import os
+import pickle
 import sys
 import traceback
 import warnings
@@ -65,11 +67,13 @@ class WorkerTraceback(Exception):
 
 
 _shared = {}  # the objects the jobs' Shared arguments name, in this process
+_in_worker = False
 
 
 def _start_worker(initialiser, shared):
-    global _shared
+    global _shared, _in_worker
     _shared = shared
+    _in_worker = True
     if initialiser is not None:
         initialiser()
 
@@ -86,8 +90,18 @@ def _run(job):
         except Exception as error:  # replayed by run_jobs in the caller
             outcome.error = error
             outcome.error_trace = traceback.format_exc()
+            if _in_worker and not _pickles(error):  # sent back as its type's name and message
+                outcome.error = RuntimeError(f"{type(error).__name__}: {error}")
     outcome.warnings = [(str(w.message), w.category, w.filename, w.lineno) for w in caught]
     return outcome
+
+
+def _pickles(error):
+    try:
+        pickle.loads(pickle.dumps(error))
+    except Exception:
+        return False
+    return True
 
 
 def _replay(outcome, registry):
