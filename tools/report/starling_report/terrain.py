@@ -96,6 +96,17 @@ def _axis(values, where):
     return axis
 
 
+def _plain_heights(rows):
+    """The grid as an array when every height is a finite int or float within NO_DATA_BEYOND
+    (the usual case, at numpy's speed), else None."""
+    if any(type(v) not in (int, float) for row in rows for v in row):
+        return None
+    height = np.array(rows, dtype=float)
+    if not np.all(np.abs(height) <= NO_DATA_BEYOND):  # also false for inf and NaN
+        return None
+    return height
+
+
 def scene_from_metadata(label, metadata, source):
     """Builds the Scene of a uav-path problem; source names the file in messages."""
     where = f"{source}: metadata"
@@ -108,17 +119,20 @@ def scene_from_metadata(label, metadata, source):
     if not isinstance(rows, list) or len(rows) != len(y):
         raise MetadataError(f"{where}.terrain.height must have one row per terrain.y value "
                             f"({len(y)}), got {len(rows) if isinstance(rows, list) else rows!r}")
-    height = np.empty((len(y), len(x)))
     for j, row in enumerate(rows):
         if not isinstance(row, list) or len(row) != len(x):
             raise MetadataError(f"{where}.terrain.height[{j}] must have {len(x)} values "
                                 f"(one per terrain.x)")
-        for i, v in enumerate(row):
-            if v is None:
-                height[j, i] = np.nan  # no data
-            else:
-                value = _number(v, f"{where}.terrain.height[{j}][{i}]")
-                height[j, i] = value if abs(value) <= NO_DATA_BEYOND else np.nan
+    height = _plain_heights(rows)
+    if height is None:  # no-data cells, or a value to name in a message: cell by cell
+        height = np.empty((len(y), len(x)))
+        for j, row in enumerate(rows):
+            for i, v in enumerate(row):
+                if v is None:
+                    height[j, i] = np.nan  # no data
+                else:
+                    value = _number(v, f"{where}.terrain.height[{j}][{i}]")
+                    height[j, i] = value if abs(value) <= NO_DATA_BEYOND else np.nan
     if x[0] > x[-1]:
         x, height = x[::-1], height[:, ::-1]
     if y[0] > y[-1]:
@@ -156,7 +170,10 @@ def terrain_colormap():
 
 
 def shaded_relief(scene, cmap, norm):
-    """RGB image of the terrain coloured by height and lit from the north-west (hillshade).
+    """RGB image of the terrain coloured by height and lit from the north-west (hillshade), with
+    an alpha channel (0 where the terrain has no data) only when some cell has no data: an
+    opaque image without one is drawn the same, and a PDF holds it without a transparency mask
+    (which took a sixth of the top view's PDF time to write).
 
     The vertical exaggeration is chosen from the map's extent so that the relief reads the same
     whether x/y are metres or DEM pixels."""
@@ -171,8 +188,10 @@ def shaded_relief(scene, cmap, norm):
     # Rows run south to north here, the image is drawn with origin='lower': flip for the light.
     rgb = light.shade(fill[::-1], cmap=cmap, norm=norm, vert_exag=exaggeration, dx=dx, dy=dy,
                       blend_mode="soft")[::-1]
-    rgba = np.array(rgb)
-    if rgba.shape[-1] == 3:
-        rgba = np.concatenate([rgba, np.ones(rgba.shape[:2] + (1,))], axis=-1)
-    rgba[~np.isfinite(height), 3] = 0.0
+    rgb = np.array(rgb)[..., :3]
+    no_data = ~np.isfinite(height)
+    if not no_data.any():
+        return rgb
+    rgba = np.concatenate([rgb, np.ones(rgb.shape[:2] + (1,))], axis=-1)
+    rgba[no_data, 3] = 0.0
     return rgba
