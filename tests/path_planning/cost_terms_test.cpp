@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstring>
+#include <functional>
 #include <limits>
 
 using namespace starling;
@@ -70,6 +71,16 @@ Registry registry_with_climb() {
                       [](const CostTermContext& c) {
                           return std::make_unique<ClimbTerm>(c.parameters.real("limit"));
                       }});
+    return r;
+}
+
+// The built-in terms and one more without parameters, added as a plugin adds one.
+Registry registry_with_term(
+    const std::string& name, const std::string& summary,
+    std::function<std::unique_ptr<PathCostTerm>(const CostTermContext&)> factory) {
+    Registry r;
+    register_cost_terms(r);
+    add_cost_term(r, {{name, summary, {}}, "", 1.0, std::move(factory)});
     return r;
 }
 
@@ -204,12 +215,10 @@ TEST_CASE("terms of the plane go before the altitudes are read; a term that read
     // must still see the current path's, whether or not the threats stopped an evaluation early.
     testing::TemporaryFolder folder;
     auto wrong = std::make_shared<std::size_t>(0);
-    Registry registry;
-    register_cost_terms(registry);
-    add_cost_term(registry,
-                  {{"altitude-spy", "checks z", {}}, "", 1.0, [wrong](const CostTermContext& c) {
-                       return std::make_unique<AltitudeSpyTerm>(c.model.terrain, wrong);
-                   }});
+    const Registry registry =
+        registry_with_term("altitude-spy", "checks z", [wrong](const CostTermContext& c) {
+            return std::make_unique<AltitudeSpyTerm>(c.model.terrain, wrong);
+        });
     for (const bool top : {false, true}) {
         std::string text = scenario_text("cost: {terms: [{name: altitude-spy}]}\n");
         if (top) text.replace(text.find("radius: 150}"), 12, "radius: 150, height: 120}");
@@ -251,12 +260,9 @@ TEST_CASE("under Deb's rules a path with a violation is judged without its soft 
     // evaluated and its cost is +inf, which no verdict of those rules reads.
     testing::TemporaryFolder folder;
     auto calls = std::make_shared<std::size_t>(0);
-    Registry registry;
-    register_cost_terms(registry);
-    add_cost_term(registry,
-                  {{"counter", "counts its calls", {}}, "", 1.0, [calls](const CostTermContext&) {
-                       return std::make_unique<CountingTerm>(calls);
-                   }});
+    const Registry registry = registry_with_term(
+        "counter", "counts its calls",
+        [calls](const CostTermContext&) { return std::make_unique<CountingTerm>(calls); });
     const UavPathProblem problem = make_uav_path_problem(
         folder.write("count.yaml", scenario_text("cost: {terms: [{name: counter}]}\n")),
         std::nullopt, 0, UavPathProblem::default_corridor, &registry);
