@@ -2,8 +2,9 @@
 surface, the threats as cylinders at their true heights, and the best path of each algorithm
 with its start and goal. The pages of a report load plotly's JavaScript from one file beside
 them, plotly.js (written once per report, about 9 MB, instead of once per page), with a relative
-<script src>: they need no network and open from disk, also from a copy of the report folder. Hovering a waypoint gives its height above ground and the least clearance over the
-ground of the leg that starts there. It rotates, zooms, and each algorithm (and the threats)
+<script src>: they need no network and open from disk, also from a copy of the report folder.
+Hovering a waypoint gives its height above ground and the least clearance over the ground of the
+leg that starts there. It rotates, zooms, and each algorithm (and the threats)
 is toggled by clicking its legend entry. Built with Debian's python3-plotly."""
 import html
 import math

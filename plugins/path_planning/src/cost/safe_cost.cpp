@@ -25,7 +25,6 @@ SafeCost::SafeCost(std::shared_ptr<const PathModel> model)
     for (std::size_t i = 0; i < slots_.size(); ++i)
         if (!slots_[i].term->hard()) order_.push_back(i);
     values_.resize(slots_.size());
-    scratch_.terms.resize(slots_.size());
     start_altitude_ = *m.altitude(m.start[0], m.start[1], m.start[2]);
     goal_altitude_ = *m.altitude(m.goal[0], m.goal[1], m.goal[2]);
 }
@@ -38,8 +37,7 @@ SafeCost::SafeCost(const SafeCost& other)
       start_altitude_(other.start_altitude_),
       goal_altitude_(other.goal_altitude_),
       path_(other.path_),
-      values_(other.values_),
-      scratch_(other.scratch_) {
+      values_(other.values_) {
     for (const Slot& s : other.slots_)
         slots_.push_back({s.term->clone(), s.weight});
 }
@@ -100,6 +98,23 @@ double SafeCost::evaluate(std::span<const double> x) const {
     return weighted_sum(false);
 }
 
+bool SafeCost::evaluate_terms(CostOfInfeasible need, double& violation, bool& feasible) const {
+    // The hard terms come first in order_, and only they add to the violation: once they are
+    // done, a path with a violation needs nothing more when its cost is not read.
+    bool altitudes = false;
+    violation = 0.0;
+    feasible = true;
+    for (std::size_t i : order_) {
+        const Slot& slot = slots_[i];
+        if (need == CostOfInfeasible::skippable && violation > 0.0 && !slot.term->hard())
+            return false;
+        load_altitudes_for(*slot.term, altitudes);
+        values_[i] = slot.term->evaluate(path_, false, violation);
+        feasible = feasible && values_[i].value < infinity;
+    }
+    return true;
+}
+
 void SafeCost::evaluate(std::span<const double> x, CostBreakdown& b) const {
     b.terms.resize(slots_.size());
     if (!load_plane(x)) {
@@ -108,14 +123,9 @@ void SafeCost::evaluate(std::span<const double> x, CostBreakdown& b) const {
         b.feasible = false;
         return;
     }
-    bool altitudes = false;
     double violation = 0.0;
     bool feasible = true;
-    for (std::size_t i : order_) {
-        load_altitudes_for(*slots_[i].term, altitudes);
-        values_[i] = slots_[i].term->evaluate(path_, false, violation);
-        feasible = feasible && values_[i].value < infinity;
-    }
+    evaluate_terms(CostOfInfeasible::needed, violation, feasible);
     for (std::size_t i = 0; i < slots_.size(); ++i)
         b.terms[i] = values_[i].value;
     b.feasible = feasible;
@@ -126,24 +136,13 @@ void SafeCost::evaluate(std::span<const double> x, CostBreakdown& b) const {
 
 ConstrainedCost SafeCost::evaluate_constrained(std::span<const double> x,
                                                CostOfInfeasible need) const {
-    if (need == CostOfInfeasible::needed) {
-        evaluate(x, scratch_);
-        return {scratch_.relaxed_total, scratch_.violation};
-    }
-    // The hard terms come first in order_, and only they add to the violation: once they are
-    // done, a path with a violation needs nothing more (its cost is not read).
     if (!load_plane(x)) return {infinity, infinity};
-    bool altitudes = false;
     double violation = 0.0;
     bool feasible = true;
-    for (std::size_t i : order_) {
-        const Slot& slot = slots_[i];
-        if (!slot.term->hard() && violation > 0.0) return {infinity, violation};
-        load_altitudes_for(*slot.term, altitudes);
-        values_[i] = slot.term->evaluate(path_, false, violation);
-        feasible = feasible && values_[i].value < infinity;
-    }
-    return {feasible ? weighted_sum(false) : weighted_sum(true), violation};
+    if (!evaluate_terms(need, violation, feasible)) return {infinity, violation};
+    // The breakdown's relaxed total: the total of a feasible path, each broken constraint at its
+    // boundary otherwise.
+    return {weighted_sum(!feasible), violation};
 }
 
 }  // namespace starling::path_planning

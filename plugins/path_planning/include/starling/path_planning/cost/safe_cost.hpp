@@ -49,6 +49,10 @@ class SafeCost final : public CostModel {
     void load_altitudes() const;
     // load_altitudes() before the first term that reads them (PathCostTerm::reads_altitudes).
     void load_altitudes_for(const PathCostTerm& term, bool& loaded) const;
+    // Every term into values_ in evaluation order (after load_plane), their violations summed;
+    // feasible when every value is finite. With `skippable`, stops before the first soft term
+    // once the violation is positive and returns false (the soft terms add nothing to it).
+    bool evaluate_terms(CostOfInfeasible need, double& violation, bool& feasible) const;
     double weighted_sum(bool relaxed) const;
 
     std::shared_ptr<const PathModel> model_;
@@ -60,7 +64,6 @@ class SafeCost final : public CostModel {
     double goal_altitude_ = 0.0;
     mutable PathGeometry path_;
     mutable std::vector<TermValue> values_;  // per slot, this evaluation's
-    mutable CostBreakdown scratch_;          // evaluate_constrained's
 };
 
 }  // namespace starling::path_planning
