@@ -67,6 +67,8 @@ endif()
 add_subdirectory(framework)
 add_subdirectory(problems)
 add_subdirectory(algorithms)
+# Built-in plugins with MANIFEST get theirs written by this build's tool (apps/plugin_manifest).
+set(STARLING_PLUGIN_MANIFEST_TARGET starling_plugin_manifest)
 add_subdirectory(plugins)
 add_subdirectory(apps)
 add_subdirectory(python)
@@ -106,6 +108,16 @@ get_property(_builtin_plugins GLOBAL PROPERTY STARLING_BUILTIN_PLUGIN_TARGETS)
 if(_builtin_plugins)
   install(TARGETS ${_builtin_plugins} LIBRARY DESTINATION ${STARLING_PLUGIN_INSTALL_DIR})
 endif()
+install(TARGETS starling_plugin_manifest RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The installed plugins' RPATH differs from the build tree's, so their bytes do too: each one
+# that has a manifest gets it written again, from the installed files.
+get_property(_manifest_plugins GLOBAL PROPERTY STARLING_BUILTIN_PLUGIN_MANIFESTS)
+foreach(_library IN LISTS _manifest_plugins)
+  install(CODE "execute_process(
+    COMMAND \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/starling-plugin-manifest\"
+            \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${STARLING_PLUGIN_INSTALL_DIR}/${_library}\"
+    COMMAND_ERROR_IS_FATAL ANY)")
+endforeach()
 install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/starling/configs)
 if(EXISTS ${PROJECT_SOURCE_DIR}/tools/report)
   install(DIRECTORY tools/report/ DESTINATION ${CMAKE_INSTALL_DATADIR}/starling/report

@@ -1,1 +1,2 @@
 add_subdirectory(starling)
+add_subdirectory(plugin_manifest)

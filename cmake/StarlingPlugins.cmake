@@ -1,12 +1,16 @@
 # Building starling plugins: shared libraries that `starling` loads at run time with dlopen.
 #
 # starling_add_plugin(NAME <target> SOURCES <files...> REGISTER <qualified::function>
-#                     [LIBRARIES <targets...>] [OUTPUT_DIRECTORY <dir>])
+#                     [LIBRARIES <targets...>] [OUTPUT_DIRECTORY <dir>] [MANIFEST])
 #   Builds lib<target>.so from the sources, with the entry point starling_plugin_descriptor()
 #   that registers the plugin's components through <function>(starling::Registry&). This is the
 #   function an out-of-tree plugin uses (it is part of the installed CMake package).
+#   MANIFEST: after each link, starling-plugin-manifest writes lib<target>.manifest.json next to
+#   the library, and `starling` opens the library only when one of its components is first
+#   used (docs/writing-a-plugin.md, "Loading on first use"). Not for a plugin that registers
+#   extension entries (cost terms): the manifest tool refuses those.
 #
-# starling_builtin_plugin(TARGET <library> REGISTER <qualified::function>)
+# starling_builtin_plugin(TARGET <library> REGISTER <qualified::function> [MANIFEST])
 #   Turns a library of this source tree into a plugin that the `starling` executable loads from
 #   <build>/lib/starling/plugins (or <prefix>/lib/starling/plugins once installed): the same
 #   loading code path as a third party's plugin. Tests may still link <library> directly.
@@ -32,7 +36,7 @@ STARLING_PLUGIN(\"${plugin_name}\", ${register_function})
 endfunction()
 
 function(starling_add_plugin)
-  cmake_parse_arguments(ARG "" "NAME;REGISTER;OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "MANIFEST" "NAME;REGISTER;OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_NAME OR NOT ARG_REGISTER)
     message(FATAL_ERROR "starling_add_plugin needs NAME and REGISTER")
   endif()
@@ -45,13 +49,37 @@ function(starling_add_plugin)
   if(ARG_OUTPUT_DIRECTORY)
     set_target_properties(${ARG_NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY})
   endif()
+  if(ARG_MANIFEST)
+    # In starling's own tree the tool is a target of the same build; out of tree, the installed
+    # package names the installed tool.
+    if(STARLING_PLUGIN_MANIFEST_TARGET)
+      set(tool $<TARGET_FILE:${STARLING_PLUGIN_MANIFEST_TARGET}>)
+      add_dependencies(${ARG_NAME} ${STARLING_PLUGIN_MANIFEST_TARGET})
+    elseif(STARLING_PLUGIN_MANIFEST_EXECUTABLE)
+      set(tool ${STARLING_PLUGIN_MANIFEST_EXECUTABLE})
+    else()
+      message(FATAL_ERROR "starling_add_plugin(MANIFEST): no starling-plugin-manifest "
+                          "(find_package(starling) gives STARLING_PLUGIN_MANIFEST_EXECUTABLE)")
+    endif()
+    # The tool loads the plugin: in a sanitizer build, libraries' leaks at exit are not ours.
+    add_custom_command(TARGET ${ARG_NAME} POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 ${tool} $<TARGET_FILE:${ARG_NAME}>
+      COMMENT "Writing the manifest of ${ARG_NAME}"
+      VERBATIM)
+  endif()
 endfunction()
 
 function(starling_builtin_plugin)
-  cmake_parse_arguments(ARG "" "TARGET;REGISTER" "" ${ARGN})
+  cmake_parse_arguments(ARG "MANIFEST" "TARGET;REGISTER" "" ${ARGN})
   set(plugin ${ARG_TARGET}_plugin)
+  set(manifest_option)
+  if(ARG_MANIFEST)
+    set(manifest_option MANIFEST)
+    # Installing rewrites the library's RPATH, so the installed copy gets a manifest of its own.
+    set_property(GLOBAL APPEND PROPERTY STARLING_BUILTIN_PLUGIN_MANIFESTS lib${ARG_TARGET}.so)
+  endif()
   starling_add_plugin(NAME ${plugin} REGISTER ${ARG_REGISTER} LIBRARIES ${ARG_TARGET}
-                      OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/starling/plugins)
+                      OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/starling/plugins ${manifest_option})
   set_target_properties(${plugin} PROPERTIES OUTPUT_NAME ${ARG_TARGET}
                                              INSTALL_RPATH "$ORIGIN/../..")
   set_property(GLOBAL APPEND PROPERTY STARLING_BUILTIN_PLUGIN_TARGETS ${plugin})

@@ -26,6 +26,7 @@ add_library(starling_core SHARED
   src/core/solve.cpp
   src/core/memory_limits.cpp
   src/core/plugin_loader.cpp
+  src/core/plugin_manifest.cpp
   src/core/encodings/cartesian.cpp
   src/core/encodings/phase_angle.cpp
   src/core/encodings/spherical_chain.cpp

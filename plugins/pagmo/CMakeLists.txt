@@ -47,4 +47,7 @@ target_link_libraries(starling_pagmo
   PUBLIC starling::framework Pagmo::pagmo
   PRIVATE starling_warnings)
 
-starling_builtin_plugin(TARGET starling_pagmo REGISTER starling::pagmo_bridge::register_components)
+# With a manifest: `starling` opens this plugin, and libpagmo with it, only when a pagmo
+# component is used (a third of the memory of a run that uses none).
+starling_builtin_plugin(TARGET starling_pagmo REGISTER starling::pagmo_bridge::register_components
+                        MANIFEST)

@@ -2,6 +2,7 @@
 
 #include "starling/core/error.hpp"
 #include "starling/core/plugin.hpp"
+#include "starling/core/plugin_manifest.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -72,9 +73,10 @@ void check_who_can_write(const std::string& path) {
                         path, folder, dir.st_uid));
 }
 
-}  // namespace
+enum class Manifest : bool { ignored, used };
 
-std::optional<LoadedPlugin> load_plugin(const std::filesystem::path& file, Registry& registry) {
+std::optional<LoadedPlugin> load(const std::filesystem::path& file, Registry& registry,
+                                 Manifest manifest) {
     std::error_code ec;
     const auto canonical = std::filesystem::weakly_canonical(file, ec);
     const std::string path = (ec ? file : canonical).string();
@@ -82,6 +84,8 @@ std::optional<LoadedPlugin> load_plugin(const std::filesystem::path& file, Regis
     if (registry.has_plugin(path)) return std::nullopt;
     if (!std::filesystem::exists(path)) throw Error(fmt::format("plugin {}: file not found", path));
     check_who_can_write(path);
+    if (manifest == Manifest::used)
+        if (auto registered = register_from_manifest(path, registry)) return registered;
 
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
@@ -132,6 +136,17 @@ std::optional<LoadedPlugin> load_plugin(const std::filesystem::path& file, Regis
     // Loaded libraries stay loaded (no dlclose): the registry holds functions that live in them.
     registry = std::move(trial);
     return LoadedPlugin{path, d->name ? d->name : "", d->framework_version};
+}
+
+}  // namespace
+
+std::optional<LoadedPlugin> load_plugin(const std::filesystem::path& file, Registry& registry) {
+    return load(file, registry, Manifest::used);
+}
+
+std::optional<LoadedPlugin> load_plugin_library(const std::filesystem::path& file,
+                                                Registry& registry) {
+    return load(file, registry, Manifest::ignored);
 }
 
 std::vector<std::filesystem::path> plugin_files_in(const std::filesystem::path& directory) {

@@ -22,7 +22,13 @@ struct LoadedPlugin {
 // what was loaded, or nullopt when that file was loaded already (a no-op). Loading runs the
 // library's code as the user: a file (or its folder) writable by group or others, or owned by
 // another user than this one or root, is refused before it is opened (docs/writing-a-plugin.md).
+// When the plugin has a manifest that describes it (plugin_manifest.hpp), its components are
+// registered from the manifest and the library is opened only when one of them is first made.
 std::optional<LoadedPlugin> load_plugin(const std::filesystem::path& file, Registry& registry);
+
+// The same, always opening the library now, whether or not it has a manifest.
+std::optional<LoadedPlugin> load_plugin_library(const std::filesystem::path& file,
+                                                Registry& registry);
 
 // The plugin files of a directory: every lib*.so in it, sorted by name.
 std::vector<std::filesystem::path> plugin_files_in(const std::filesystem::path& directory);
