@@ -8,8 +8,10 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(starling 0.1 REQUIRED)
+# MANIFEST: the build writes libgrey_wolf.manifest.json next to the library, and starling opens
+# the library only when gwo is used (docs/writing-a-plugin.md, "Opened on first use").
 starling_add_plugin(NAME grey_wolf SOURCES src/grey_wolf.cpp
-                    REGISTER grey_wolf::register_components)
+                    REGISTER grey_wolf::register_components MANIFEST)
 
 enable_testing()
 add_test(NAME gwo_runs_next_to_spso

@@ -26,6 +26,20 @@ echo "== STARLING_PLUGIN_PATH =="
 STARLING_PLUGIN_PATH="$work/grey-wolf" "$starling" list algorithms >"$work/list.txt"
 grep -q '^  gwo ' "$work/list.txt"
 
+echo "== manifests: listed without being opened, opened when used =="
+# The installed pagmo plugin got a manifest of its own (installing rewrote its RPATH), and the
+# grey-wolf example asks for one: `list` names their components without opening either.
+test -f "$prefix/lib/starling/plugins/libstarling_pagmo.manifest.json"
+test -f "$work/grey-wolf/libgrey_wolf.manifest.json"
+LD_DEBUG=files STARLING_PLUGIN_PATH="$work/grey-wolf" "$starling" list algorithms \
+  >"$work/list-lazy.txt" 2>"$work/list-lazy.err"
+grep -q '^  gwo ' "$work/list-lazy.txt"
+grep -q '^  pagmo-de ' "$work/list-lazy.txt"
+if grep -E 'calling init: .*(libgrey_wolf|libstarling_pagmo)\.so' "$work/list-lazy.err"; then
+  echo "a plugin with a manifest was opened by list"; exit 1
+fi
+grep -q 'calling init: .*libstarling_path_planning_plugin\.so' "$work/list-lazy.err"
+
 echo "== plugins: in an experiment file =="
 cat > "$work/with-plugin.yaml" <<YAML
 plugins: [grey-wolf/libgrey_wolf.so]

@@ -121,7 +121,8 @@ ParameterSpec spec_from(const json& j) {
     spec.name = j.at("name").get<std::string>();
     spec.type = parameter_type_named(j.at("type").get<std::string>());
     spec.help = j.at("help").get<std::string>();
-    if (!j.at("required").get<bool>()) spec.default_value = value_of_type(spec.type, j.at("default"));
+    if (!j.at("required").get<bool>())
+        spec.default_value = value_of_type(spec.type, j.at("default"));
     if (j.contains("min")) spec.min = j.at("min").get<double>();
     if (j.contains("max")) spec.max = j.at("max").get<double>();
     if (j.contains("choices")) spec.choices = j.at("choices").get<std::vector<std::string>>();
@@ -201,7 +202,7 @@ void add_described(const json& described, const std::shared_ptr<const DeferredLi
         ProblemEntry entry;
         entry.info = info_from(pj.at("info"));
         entry.make = [library, name = entry.info.name](const ParameterSet& p,
-                                                        const ProblemContext& c) {
+                                                       const ProblemContext& c) {
             return library->components().problem(name).make(p, c);
         };
         if (pj.at("own_default_label").get<bool>())
@@ -214,7 +215,7 @@ void add_described(const json& described, const std::shared_ptr<const DeferredLi
         EncodingEntry entry;
         entry.info = info_from(e.at("info"));
         entry.make = [library, name = entry.info.name](const ParameterSet& p,
-                                                        const EncodingContext& c) {
+                                                       const EncodingContext& c) {
             return library->components().encoding(name).make(p, c);
         };
         registry.add(std::move(entry));
@@ -263,16 +264,15 @@ json make_plugin_manifest(const std::filesystem::path& library) {
     Registry read_back;
     read_back.set_origin(loaded->path);
     add_described(manifest["components"], nullptr, read_back);
-    if (describe(read_back) != manifest["components"] ||
-        to_json(read_back) != to_json(registry))
-        throw Error(fmt::format("plugin {}: its components do not survive being written to a "
-                                "manifest (a parameter value JSON cannot hold?)",
-                                loaded->path));
+    if (describe(read_back) != manifest["components"] || to_json(read_back) != to_json(registry))
+        throw Error(
+            fmt::format("plugin {}: its components do not survive being written to a "
+                        "manifest (a parameter value JSON cannot hold?)",
+                        loaded->path));
     return manifest;
 }
 
-std::optional<LoadedPlugin> register_from_manifest(const std::string& library,
-                                                   Registry& registry) {
+std::optional<LoadedPlugin> register_from_manifest(const std::string& library, Registry& registry) {
     const std::filesystem::path manifest_file = manifest_path_for(library);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(manifest_file, ec)) return std::nullopt;

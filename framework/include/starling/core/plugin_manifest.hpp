@@ -36,7 +36,6 @@ nlohmann::json make_plugin_manifest(const std::filesystem::path& library);
 // library itself is loaded the first time one of them is made, and its own entries are used
 // from then on. nullopt, with the registry untouched, when there is no manifest or it does not
 // describe this library and this starling: the caller loads the library instead.
-std::optional<LoadedPlugin> register_from_manifest(const std::string& library,
-                                                   Registry& registry);
+std::optional<LoadedPlugin> register_from_manifest(const std::string& library, Registry& registry);
 
 }  // namespace starling
