@@ -233,36 +233,50 @@ TEST_CASE("SIGINT or SIGTERM to rank 0 stops it between two lines, and --resume 
 
 TEST_CASE("a rank that dies is named with its run, and --resume redoes that run", "[mpi][resume]") {
     Reference ref(slow_experiment());
-    const auto dir = ref.tmp / "rank-died";
-    const pid_t job =
-        spawn_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "-q"});
-    // Wait until rank 2 is running a run, then kill that rank alone.
+    std::filesystem::path dir;
     long victim = 0;
     std::size_t its_run = 0;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (!victim && std::chrono::steady_clock::now() < deadline) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        if (lines_in(dir / "runs.jsonl") < 2) continue;
-        nlohmann::json ranks;
-        try {
-            ranks = results::read_json_file(dir / ranks_file_name);
-        } catch (const std::exception&) {
-            continue;
-        }
-        for (const auto& r : ranks["ranks"])
-            if (r["rank"] == 2 && !r["runs"].empty()) {
-                victim = r["pid"].get<long>();
-                its_run = r["runs"][0].get<std::size_t>();
+    results::JsonlContents before;
+    // The kill races the job: rank 2 may end its last run, or the whole job may end, between the
+    // look at ranks.json and the kill. Such an attempt tests nothing and is made again; a kill
+    // that lands is what the assertions below are about.
+    for (int attempt = 1; attempt <= 4; ++attempt) {
+        dir = ref.tmp / fmt::format("rank-died-{}", attempt);
+        const pid_t job =
+            spawn_mpi(3, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "-q"});
+        // Wait until rank 2 is running a run, then kill that rank alone.
+        victim = 0;
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while (!victim && std::chrono::steady_clock::now() < deadline) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            if (lines_in(dir / "runs.jsonl") < 2) continue;
+            nlohmann::json ranks;
+            try {
+                ranks = results::read_json_file(dir / ranks_file_name);
+            } catch (const std::exception&) {
+                continue;
             }
+            for (const auto& r : ranks["ranks"])
+                if (r["rank"] == 2 && !r["runs"].empty()) {
+                    victim = r["pid"].get<long>();
+                    its_run = r["runs"][0].get<std::size_t>();
+                }
+        }
+        REQUIRE(victim > 0);
+        const bool killed = kill(pid_t(victim), SIGKILL) == 0;
+        int status = 0;
+        REQUIRE(waitpid(job, &status, 0) == job);
+        before = results::read_jsonl(dir / "runs.jsonl");
+        const bool job_ended_well = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (killed && !job_ended_well && before.records.size() < total_runs) break;
+        WARN("attempt " << attempt << ": the kill came too late (rank 2 "
+                        << (killed ? "was killed" : "had ended") << ", the job "
+                        << (job_ended_well ? "ended well" : "failed") << ", "
+                        << before.records.size() << " of " << total_runs << " runs done)");
+        victim = 0;
     }
-    REQUIRE(victim > 0);
-    REQUIRE(kill(pid_t(victim), SIGKILL) == 0);
-    int status = 0;
-    REQUIRE(waitpid(job, &status, 0) == job);
-    CHECK(!(WIFEXITED(status) && WEXITSTATUS(status) == 0));  // the job did not end well
-    const auto before = results::read_jsonl(dir / "runs.jsonl");
+    REQUIRE(victim > 0);  // one of the attempts killed rank 2 while the job was running
     INFO("runs finished when rank 2 was killed: " << before.records.size());
-    REQUIRE(before.records.size() < total_runs);  // else the kill came after the job's end
 
     const auto resumed =
         run_mpi(2, {"run", ref.file.string(), "--out", dir.string(), "--threads", "1", "--resume"});
