@@ -7,3 +7,6 @@ starling_add_benchmark(NAME speed_ratios SOURCES speed_ratios.cpp LIBRARIES ${sp
 if(TARGET starling::pagmo)
   target_compile_definitions(speed_ratios PRIVATE STARLING_SPEED_WITH_PAGMO=1)
 endif()
+# The memory figures run this build's executable.
+target_compile_definitions(speed_ratios PRIVATE STARLING_EXECUTABLE="$<TARGET_FILE:starling>")
+add_dependencies(speed_ratios starling)

@@ -7,7 +7,11 @@
 //   - pagmo-pso and pagmo-pso-gen through the bridge against starling's pso, the same problem
 //     (christmas-ref, spherical-chain) and budget (500 x 200) (target >= 5, when the pagmo plugin
 //     is built).
-// The comparison with 0.1.0 is a separate program run side by side: tools/bench-vs-0.1.0.sh.
+// After the ratios it runs the `starling` executable of this build twice and prints each child's
+// peak resident memory (the whole process, as a user sees it): a `starling plan` of
+// christmas-ref (target < 100 MB) and one of a scenario with 5,000 small threats (target
+// < 200 MB, and seconds). The comparison with 0.1.0 is a separate program run side by side:
+// tools/bench-vs-0.1.0.sh.
 //
 //   build/release/bench/speed_ratios [--benchmark_repetitions=5]
 //
@@ -27,11 +31,18 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <sstream>
 #include <vector>
 
 using namespace starling;
@@ -174,6 +185,68 @@ class RatioReporter : public benchmark::ConsoleReporter {
     std::map<std::string, double> medians_, singles_;
 };
 
+// `starling plan SCENARIO` as a child process of GNU time (Debian's `time`): its peak resident
+// memory and wall time, or nothing when it failed. Not the child's rusage as this process sees
+// it: Linux counts into a child's peak the memory of the process it was spawned from (this
+// one, with a benchmark's DEM and libpagmo), while GNU time is a small process of its own.
+struct ChildPeak {
+    double megabytes = 0.0;
+    double seconds = 0.0;
+    bool feasible = false;
+};
+std::optional<ChildPeak> plan_peak(const std::filesystem::path& scenario) {
+    const auto temporary = std::filesystem::temp_directory_path();
+    const auto out = temporary / "starling-speed-plan";
+    const auto measured = temporary / "starling-speed-plan.time";
+    std::vector<std::string> words{
+        "/usr/bin/time",     "-f",   "%M %e",           "-o",    measured.string(),
+        STARLING_EXECUTABLE, "plan", scenario.string(), "--out", out.string()};
+    std::vector<char*> argv;
+    for (auto& w : words)
+        argv.push_back(w.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    pid_t child = 0;
+    const int spawned = posix_spawn(&child, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned != 0) return std::nullopt;
+    int status = 0;
+    if (waitpid(child, &status, 0) != child) return std::nullopt;
+    std::filesystem::remove_all(out);
+    // 3: the plan ran and its best path is infeasible (the 5,000 threats and their danger
+    // distance cover much of the map); still a whole run, which is what is measured.
+    if (!WIFEXITED(status) || (WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 3))
+        return std::nullopt;
+    // GNU time writes "Command exited with non-zero status 3" first in that case.
+    std::ifstream in(measured);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::istringstream last(text.substr(text.find_last_of('\n', text.size() - 2) + 1));
+    double kibibytes = 0.0, seconds = 0.0;
+    if (!(last >> kibibytes >> seconds)) return std::nullopt;
+    return ChildPeak{kibibytes * 1024.0 / 1e6, seconds, WEXITSTATUS(status) == 0};
+}
+
+void print_memory() {
+    std::cout << "\npeak resident memory of `starling plan` (whole process, this build)\n";
+    const auto line = [](const std::string& what, const std::optional<ChildPeak>& peak,
+                         const std::string& target) {
+        if (peak)
+            std::cout << fmt::format("  {:<48} {:7.1f} MB in {:.2f} s, {} path   (target {})\n",
+                                     what, peak->megabytes, peak->seconds,
+                                     peak->feasible ? "a feasible" : "an infeasible", target);
+        else
+            std::cout << fmt::format("  {:<48}     n/a   (the plan failed)\n", what);
+    };
+    if (have_shared_dem())
+        line("christmas-ref", plan_peak(source_scenario("christmas-ref")), "< 100 MB");
+    else
+        std::cout << "  christmas-ref: n/a (../shared/data/ChrismasTerrain.tif not found)\n";
+    line("5,000 small threats, synthetic-1, safe mode", plan_peak(threat_scenario(5000)),
+         "< 200 MB, seconds");
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(christmas, reference_spso, CostMode::reference, "spso")
@@ -193,6 +266,7 @@ int main(int argc, char** argv) {
     RatioReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
     reporter.print_ratios();
+    print_memory();
     benchmark::Shutdown();
     return 0;
 }
