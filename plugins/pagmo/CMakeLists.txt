@@ -11,16 +11,19 @@ find_package(pagmo 2.18 CONFIG REQUIRED)
 # Eigen's allocation alignment (EIGEN_MAX_ALIGN_BYTES) follows the ISA flags of each translation
 # unit, and pagmo's cmaes/xnes keep Eigen matrices that are allocated inside the library and
 # freed in our code (or the reverse): with -march=native (AVX: 32-byte alignment) the two sides
-# disagree and cmaes crashes on destruction. So nothing here may add -march/-mavx flags, and a
-# build that injects them globally is refused. starling/pagmo/isa_guard.hpp checks the same thing
+# disagree and cmaes crashes on destruction. So a build that injects vector ISA flags globally
+# must also pin Eigen's alignment to the library's, -DEIGEN_MAX_ALIGN_BYTES=16 (the `native`
+# preset does), or it is refused here. starling/pagmo/isa_guard.hpp checks the alignment itself
 # at compile time for every file that includes pagmo's headers.
 foreach(flags_variable CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO
                        CMAKE_CXX_FLAGS_DEBUG)
-  if("${${flags_variable}}" MATCHES "-march=native|-mavx|-mtune=native")
+  if("${${flags_variable}}" MATCHES "-march=|-mavx|-mtune=native"
+     AND NOT "${CMAKE_CXX_FLAGS} ${${flags_variable}}" MATCHES "-DEIGEN_MAX_ALIGN_BYTES=16")
     message(FATAL_ERROR
-      "${flags_variable} contains a vector ISA flag ('${${flags_variable}}'). The pagmo bridge "
-      "must be compiled with the same ISA as Debian's libpagmo (baseline, no -march=native / "
-      "-mavx): Eigen's alignment would differ and pagmo's cmaes crashes on destruction.")
+      "${flags_variable} contains a vector ISA flag ('${${flags_variable}}') but Eigen's "
+      "alignment is not pinned to Debian's libpagmo's: add -DEIGEN_MAX_ALIGN_BYTES=16 to "
+      "CMAKE_CXX_FLAGS (as the `native` preset does), or drop the flag. Otherwise pagmo's cmaes "
+      "crashes on destruction (its Eigen matrices cross the library boundary).")
   endif()
 endforeach()
 
