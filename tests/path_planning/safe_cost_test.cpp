@@ -9,6 +9,7 @@
 #include "starling/path_planning/cost/paper_terms.hpp"
 #include "starling/path_planning/problem/uav_path_problem.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -209,6 +210,73 @@ TEST_CASE("the cylinder clearance is the distance to the solid cylinder", "[path
     CHECK(ThreatTerm::cylinder_clearance(a, b, 0.0, 0.0, 10.0, 140.0) == Approx(10.0));
     // Top at 146 m and 13 m off to the side: the edge of the top is (3, 4) away.
     CHECK(ThreatTerm::cylinder_clearance(a, b, 0.0, 13.0, 10.0, 146.0) == Approx(5.0));
+}
+
+// The threat term's value for threats with tops, written from its definition: every segment
+// that rises above a threat's top measured by the search over the segment, with no shortcut.
+double threat_term_by_definition(const PathModel& m, const std::vector<double>& x) {
+    std::vector<std::array<double, 3>> points{{m.start[0], m.start[1], m.start[2]}};
+    for (std::size_t k = 0; k < m.waypoints(); ++k)
+        points.push_back({x[3 * k], x[3 * k + 1], x[3 * k + 2]});
+    points.push_back({m.goal[0], m.goal[1], m.goal[2]});
+    double band = 0.0;
+    bool collided = false;
+    for (const Threat& t : m.threats) {
+        const double collision = t.radius + m.drone_size, outer = collision + m.danger_distance;
+        for (std::size_t s = 0; s + 1 < points.size(); ++s) {
+            const double* a = points[s].data();
+            const double* b = points[s + 1].data();
+            const double top = std::max(a[2], b[2]) > *t.top ? *t.top : infinity;
+            const double d =
+                t.radius + ThreatTerm::cylinder_clearance(a, b, t.x, t.y, t.radius, top);
+            if (d > outer) continue;
+            if (d <= collision)
+                collided = true;
+            else
+                band += outer - d;
+        }
+    }
+    return collided ? infinity : band;
+}
+
+TEST_CASE("threats with tops: segments far from one horizontally skip the search, nothing else",
+          "[path_planning][safe]") {
+    // Forty masts of 10-40 m radius and tops 120-180 m above the flat ground, paths at 100-200 m:
+    // segments pass beside them, over them and through them.
+    auto m = test_model(6);
+    m->danger_distance = 30.0;
+    Random random(11);
+    for (int k = 0; k < 40; ++k) {
+        Threat t;
+        t.x = random.uniform(100.0, 900.0);
+        t.y = random.uniform(100.0, 900.0);
+        t.radius = random.uniform(10.0, 40.0);
+        t.height = random.uniform(120.0, 180.0);
+        t.top = *t.height;
+        m->threats.push_back(t);
+    }
+    const UavPathProblem problem(resolved(m));
+    std::size_t in_band = 0, collisions = 0;
+    for (int i = 0; i < 300; ++i) {
+        std::vector<double> x(3 * m->waypoints());
+        for (std::size_t k = 0; k < m->waypoints(); ++k) {
+            x[3 * k] = random.uniform(50.0, 950.0);
+            x[3 * k + 1] = random.uniform(50.0, 950.0);
+            x[3 * k + 2] = random.uniform(100.0, 200.0);
+        }
+        const double term = problem.breakdown(x).terms[1];
+        const double expected = threat_term_by_definition(*m, x);
+        INFO("path " << i);
+        if (expected == infinity)
+            CHECK(term == infinity);
+        else
+            CHECK(term == Approx(expected).epsilon(1e-9).margin(1e-9));
+        collisions += expected == infinity;
+        in_band += expected > 0.0 && expected < infinity;
+    }
+    // The comparison means something only if paths meet the masts both ways.
+    CHECK(collisions > 0);
+    CHECK(in_band > 0);
 }
 
 TEST_CASE("the fast ground-clearance check agrees with sampling every point",
