@@ -4,6 +4,7 @@
 // times of the pairs:
 //   - safe mode against reference mode, one SPSO run on christmas-ref's geometry (target <= 1.5);
 //   - 600 small threats against 6, one SPSO run on synthetic terrain, safe mode (target <= 1.5);
+//   - the same 600 threats as masts with tops against without (no target: the cost of tops);
 //   - pagmo-pso and pagmo-pso-gen through the bridge against starling's pso, the same problem
 //     (christmas-ref, spherical-chain) and budget (500 x 200) (target >= 5, when the pagmo plugin
 //     is built).
@@ -67,10 +68,12 @@ const Registry& registry() {
 }
 
 // synthetic-1's terrain and endpoints with `count` threats of radius 20 m, placed from a fixed
-// seed anywhere on the map but not within 300 m of start or goal. Written once per count.
-std::filesystem::path threat_scenario(std::size_t count) {
-    const auto file = std::filesystem::temp_directory_path() /
-                      fmt::format("starling-speed-threats-{}.yaml", count);
+// seed anywhere on the map but not within 300 m of start or goal; with tops, each is a mast
+// 40-160 m tall. Written once per count.
+std::filesystem::path threat_scenario(std::size_t count, bool with_tops = false) {
+    const auto file =
+        std::filesystem::temp_directory_path() /
+        fmt::format("starling-speed-{}-{}.yaml", with_tops ? "masts" : "threats", count);
     std::ofstream out(file);
     out << "description: synthetic-1 with " << count << " small threats (bench/speed)\n"
         << "mode: safe\n"
@@ -83,7 +86,11 @@ std::filesystem::path threat_scenario(std::size_t count) {
         const double x = random.uniform(100.0, 4900.0), y = random.uniform(100.0, 4900.0);
         if (std::hypot(x - 500.0, y - 500.0) < 300.0 || std::hypot(x - 4500.0, y - 4500.0) < 300.0)
             continue;
-        out << fmt::format("  - {{x: {:.3f}, y: {:.3f}, radius: 20}}\n", x, y);
+        if (with_tops)
+            out << fmt::format("  - {{x: {:.3f}, y: {:.3f}, radius: 20, height: {:.1f}}}\n", x, y,
+                               random.uniform(40.0, 160.0));
+        else
+            out << fmt::format("  - {{x: {:.3f}, y: {:.3f}, radius: 20}}\n", x, y);
         ++placed;
     }
     return file;
@@ -133,6 +140,11 @@ void threats(benchmark::State& state) {
     one_run(state, make_uav_path_problem(threat_scenario(count)), "pso");
 }
 
+void masts(benchmark::State& state) {
+    const auto count = std::size_t(state.range(0));
+    one_run(state, make_uav_path_problem(threat_scenario(count, true)), "pso");
+}
+
 // Collects each benchmark's CPU time per iteration (the median when repeated) for the ratios.
 class RatioReporter : public benchmark::ConsoleReporter {
   public:
@@ -159,6 +171,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
             {"safe / reference mode, christmas-ref, spso", "christmas/safe_spso",
              "christmas/reference_spso", "<= 1.5"},
             {"600 / 6 threats, synthetic-1, pso, safe mode", "threats/600", "threats/6", "<= 1.5"},
+            {"600 threats with tops / without", "masts/600", "threats/600", "none"},
             {"pagmo-pso / starling pso, christmas-ref", "christmas/reference_pagmo_pso",
              "christmas/reference_pso", ">= 5"},
             {"pagmo-pso-gen / starling pso, christmas-ref", "christmas/reference_pagmo_pso_gen",
@@ -259,6 +272,7 @@ BENCHMARK_CAPTURE(christmas, reference_pagmo_pso, CostMode::reference, "pagmo-ps
 BENCHMARK_CAPTURE(christmas, reference_pagmo_pso_gen, CostMode::reference, "pagmo-pso-gen")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(threats)->Arg(6)->Arg(600)->Unit(benchmark::kMillisecond);
+BENCHMARK(masts)->Arg(600)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);

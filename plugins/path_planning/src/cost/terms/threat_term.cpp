@@ -94,12 +94,16 @@ TermValue ThreatTerm::evaluate(const PathGeometry& path, bool stop_early, double
         const double ax = path.x[s], ay = path.y[s], bx = path.x[s + 1], by = path.y[s + 1];
         double d = horizontal_distance_to_segment(t.x, t.y, ax, ay, bx, by, path.horizontal[s]);
         if (t.top != infinity && std::max(path.z[s], path.z[s + 1]) > t.top) {
-            // Part of the segment is above the top. Its distance to the cylinder is at least
-            // its horizontal distance to the axis less the radius, so a segment horizontally
-            // beyond the band is beyond it in 3D too, and the search over the segment (a
-            // hundred and more hypot calls) is not needed to say so. The margin covers the
-            // rounding of both distances; the pair is ignored as the search would have it.
-            if (d > t.outer * (1.0 + 1e-12)) return false;
+            // Part of the segment is above the top. Every point of it is at least its
+            // horizontal distance to the axis less the radius beside the cylinder, and at least
+            // the segment's lowest altitude less the top above it: a segment beyond the band by
+            // that bound is beyond it in fact, and the search over the segment (a hundred and
+            // more hypot calls) is not needed to say so. The margin covers the rounding of the
+            // bound and of the search; the pair is ignored as the search would have it.
+            const double beside = std::max(d - t.radius, 0.0);
+            const double above = std::max(std::min(path.z[s], path.z[s + 1]) - t.top, 0.0);
+            if (t.radius + std::sqrt(beside * beside + above * above) > t.outer * (1.0 + 1e-12))
+                return false;
             const double a[3] = {ax, ay, path.z[s]}, b[3] = {bx, by, path.z[s + 1]};
             d = t.radius + cylinder_clearance(a, b, t.x, t.y, t.radius, t.top);
         }
