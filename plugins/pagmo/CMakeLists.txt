@@ -8,22 +8,28 @@
 find_package(pagmo 2.18 CONFIG REQUIRED)
 
 # Vector ISA: Debian builds libpagmo for the baseline of the architecture (x86-64: SSE2, no AVX).
-# Eigen's allocation alignment (EIGEN_MAX_ALIGN_BYTES) follows the ISA flags of each translation
-# unit, and pagmo's cmaes/xnes keep Eigen matrices that are allocated inside the library and
-# freed in our code (or the reverse): with -march=native (AVX: 32-byte alignment) the two sides
-# disagree and cmaes crashes on destruction. So a build that injects vector ISA flags globally
-# must also pin Eigen's alignment to the library's, -DEIGEN_MAX_ALIGN_BYTES=16 (the `native`
-# preset does), or it is refused here. starling/pagmo/isa_guard.hpp checks the alignment itself
-# at compile time for every file that includes pagmo's headers.
+# Eigen's heap allocation follows the ISA flags of each translation unit, and pagmo's cmaes/xnes
+# keep Eigen matrices that are allocated inside the library and freed in our code (or the
+# reverse). With -march=native (AVX) Eigen aligns its blocks to 32 bytes by hand (an offset
+# malloc, the real pointer stored before the block), which libpagmo's plain free() cannot
+# release: cmaes crashes on destruction. Pinning the alignment is not enough (with AVX Eigen's
+# default alignment stays 32, and so does its hand-made allocator): a build that injects vector
+# ISA flags globally must also say that malloc's 16 bytes are all Eigen may assume,
+# -DEIGEN_MAX_ALIGN_BYTES=16 -DEIGEN_MALLOC_ALREADY_ALIGNED=1 (the `native` preset does), or it
+# is refused here. starling/pagmo/isa_guard.hpp checks both at compile time for every file that
+# includes pagmo's headers.
 foreach(flags_variable CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO
                        CMAKE_CXX_FLAGS_DEBUG)
+  set(all_flags "${CMAKE_CXX_FLAGS} ${${flags_variable}}")
   if("${${flags_variable}}" MATCHES "-march=|-mavx|-mtune=native"
-     AND NOT "${CMAKE_CXX_FLAGS} ${${flags_variable}}" MATCHES "-DEIGEN_MAX_ALIGN_BYTES=16")
+     AND NOT (all_flags MATCHES "-DEIGEN_MAX_ALIGN_BYTES=16"
+              AND all_flags MATCHES "-DEIGEN_MALLOC_ALREADY_ALIGNED=1"))
     message(FATAL_ERROR
-      "${flags_variable} contains a vector ISA flag ('${${flags_variable}}') but Eigen's "
-      "alignment is not pinned to Debian's libpagmo's: add -DEIGEN_MAX_ALIGN_BYTES=16 to "
-      "CMAKE_CXX_FLAGS (as the `native` preset does), or drop the flag. Otherwise pagmo's cmaes "
-      "crashes on destruction (its Eigen matrices cross the library boundary).")
+      "${flags_variable} contains a vector ISA flag ('${${flags_variable}}') but Eigen's heap "
+      "allocation is not pinned to Debian's libpagmo's: add -DEIGEN_MAX_ALIGN_BYTES=16 "
+      "-DEIGEN_MALLOC_ALREADY_ALIGNED=1 to CMAKE_CXX_FLAGS (as the `native` preset does), or drop "
+      "the flag. Otherwise pagmo's cmaes crashes on destruction (its Eigen matrices cross the "
+      "library boundary).")
   endif()
 endforeach()
 
