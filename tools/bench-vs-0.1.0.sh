@@ -49,6 +49,9 @@ experiment() {  # name runs algorithm who(new|old)
         budget="{iterations: 200}"
     else
         setup="{name: $3"
+        # 0.1.0's PSO family moved the global best after the whole swarm by default; this
+        # build's after each particle (the public code's): both get the public code's.
+        [[ $3 == pso || $3 == theta-pso ]] && setup+=", update: asynchronous"
         [[ $4 == new ]] && setup+=", constraints: death, initialization: uniform"
         setup+="}"
         budget="{evaluations: 100500}"
