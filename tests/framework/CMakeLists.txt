@@ -1,6 +1,6 @@
 starling_add_test(NAME framework_tests
   SOURCES random_test.cpp vector_math_test.cpp parameters_test.cpp encodings_test.cpp run_test.cpp constraints_test.cpp experiment_test.cpp
-  LIBRARIES starling::framework yaml-cpp)
+  LIBRARIES starling::framework yaml-cpp PkgConfig::SLEEF)
 starling_add_test(NAME cli_tests SOURCES cli_test.cpp LIBRARIES starling::framework)
 add_dependencies(cli_tests starling)
 # The layers of docs/architecture.md: no include points upward.

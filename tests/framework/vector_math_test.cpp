@@ -5,6 +5,7 @@
 #include "starling/core/error.hpp"
 #include "starling/core/random.hpp"
 
+#include <sleef.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -245,4 +246,43 @@ TEST_CASE("vector log and pow: every width gives the one-value functions' bits",
     CHECK_THROWS_WITH(vm::log(x, shorter), Catch::Contains("log: arrays of different sizes"));
     CHECK_THROWS_WITH(vm::pow(base, shorter, out_pow),
                       Catch::Contains("pow: arrays of different sizes"));
+}
+
+TEST_CASE("the one-value functions give SLEEF's portable functions' bits", "[vector_math]") {
+    // On x86-64 they compute in an SSE2 lane; a run's numbers must be those of the portable
+    // functions, as before and on every other processor.
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double tiny = std::numeric_limits<double>::denorm_min();
+    std::vector<double> x = {0.0,   -0.0,   1.0,   -1.0,   0.5,   -0.5,
+                             inf,   -inf,   nan,   tiny,   -tiny, 1e-300,
+                             1e300, -1e300, 710.0, -745.0, 1e22,  std::numbers::pi};
+    std::vector<double> y = {0.0, -0.0, 1.0,        -1.0,  2.0,  0.5,  inf, -inf, nan,
+                             3.0, -3.0, 1.0 / 21.0, -21.0, 0.25, 1e-3, 7.0, -0.5, 1.0};
+    Random random(2026);
+    for (int i = 0; i < 30000; ++i) {
+        const double scale = std::pow(10.0, random.uniform(-12.0, 12.0));
+        x.push_back(random.uniform(-1.0, 1.0) * (i % 4 == 0 ? scale : 10.0));
+        y.push_back(i % 3 == 0 ? random.uniform(-30.0, 30.0) : random.uniform(-1.0, 1.0) * scale);
+    }
+    std::size_t differences = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const double a = x[i], b = y[i];
+        const double base = std::abs(a);  // pow of a negative base is NaN unless b is whole
+        const std::pair<double, double> pairs[] = {
+            {vm::atan2(a, b), Sleef_cinz_atan2d1_u10purec(a, b)},
+            {vm::asin(a), Sleef_cinz_asind1_u10purec(a)},
+            {vm::sin(a), Sleef_cinz_sind1_u10purec(a)},
+            {vm::cos(a), Sleef_cinz_cosd1_u10purec(a)},
+            {vm::tan(a), Sleef_cinz_tand1_u10purec(a)},
+            {vm::exp(a), Sleef_cinz_expd1_u10purec(a)},
+            {vm::log(base), Sleef_cinz_logd1_u10purec(base)},
+            {vm::log1p(a), Sleef_cinz_log1pd1_u10purec(a)},
+            {vm::pow(base, b), Sleef_cinz_powd1_u10purec(base, b)},
+            {vm::pow(a, b), Sleef_cinz_powd1_u10purec(a, b)},
+        };
+        for (const auto& [here, portable] : pairs)
+            differences += !same_bits(here, portable);
+    }
+    CHECK(differences == 0);
 }

@@ -220,33 +220,50 @@ void pow(Width width, std::span<const double> x, std::span<const double> y, std:
     checked_kernels(width).pow(x.data(), y.data(), out.data(), x.size());
 }
 
+// One value at a time. On x86-64 the value goes through SSE2's two-lane function (both lanes the
+// same argument), which SSE2 guarantees on every x86-64 and which gives the portable function's
+// bits (SLEEF's deterministic functions compute every lane of every width alike); it is about a
+// third cheaper than the portable function (a pow: 62 against 90 ns here). Elsewhere, the
+// portable function. tests/framework/vector_math_test.cpp compares the two.
+#if STARLING_X86_VECTOR_MATH
+#define STARLING_ONE_VALUE(function, ...) \
+    _mm_cvtsd_f64(Sleef_cinz_##function##d2_u10sse2(__VA_ARGS__))
+#define STARLING_LANES(x) _mm_set1_pd(x)
+#else
+#define STARLING_ONE_VALUE(function, ...) Sleef_cinz_##function##d1_u10purec(__VA_ARGS__)
+#define STARLING_LANES(x) (x)
+#endif
+
 double atan2(double y, double x) {
-    return Sleef_cinz_atan2d1_u10purec(y, x);
+    return STARLING_ONE_VALUE(atan2, STARLING_LANES(y), STARLING_LANES(x));
 }
 double asin(double x) {
-    return Sleef_cinz_asind1_u10purec(x);
+    return STARLING_ONE_VALUE(asin, STARLING_LANES(x));
 }
 double sin(double x) {
-    return Sleef_cinz_sind1_u10purec(x);
+    return STARLING_ONE_VALUE(sin, STARLING_LANES(x));
 }
 double cos(double x) {
-    return Sleef_cinz_cosd1_u10purec(x);
+    return STARLING_ONE_VALUE(cos, STARLING_LANES(x));
 }
 double tan(double x) {
-    return Sleef_cinz_tand1_u10purec(x);
+    return STARLING_ONE_VALUE(tan, STARLING_LANES(x));
 }
 double exp(double x) {
-    return Sleef_cinz_expd1_u10purec(x);
+    return STARLING_ONE_VALUE(exp, STARLING_LANES(x));
 }
 double log(double x) {
-    return Sleef_cinz_logd1_u10purec(x);
+    return STARLING_ONE_VALUE(log, STARLING_LANES(x));
 }
 double log1p(double x) {
-    return Sleef_cinz_log1pd1_u10purec(x);
+    return STARLING_ONE_VALUE(log1p, STARLING_LANES(x));
 }
 double pow(double x, double y) {
-    return Sleef_cinz_powd1_u10purec(x, y);
+    return STARLING_ONE_VALUE(pow, STARLING_LANES(x), STARLING_LANES(y));
 }
+
+#undef STARLING_ONE_VALUE
+#undef STARLING_LANES
 
 std::vector<Width> available_widths() {
     std::vector<Width> widths;

@@ -30,10 +30,11 @@ void atan2(std::span<const double> y, std::span<const double> x, std::span<doubl
 void log(std::span<const double> x, std::span<double> out);
 // out[i] = pow(x[i], y[i]). The three spans have the same size.
 void pow(std::span<const double> x, std::span<const double> y, std::span<double> out);
-// One value at a time: SLEEF's portable functions (the arrays' atan2, log and pow give the same
-// bits as these), within 1 ulp, the same bits on every processor. Everything whose result feeds a
-// run (the random draws, the optimizers' updates, the constraint rules, the encodings) uses these
-// rather than <cmath>'s, whose glibc variants differ between processors with and without FMA.
+// One value at a time: the values of SLEEF's portable functions (the arrays' atan2, log and pow
+// give the same bits as these), within 1 ulp, the same bits on every processor; on x86-64 they
+// are computed in an SSE2 lane, which is cheaper. Everything whose result feeds a run (the
+// random draws, the optimizers' updates, the constraint rules, the encodings) uses these rather
+// than <cmath>'s, whose glibc variants differ between processors with and without FMA.
 double atan2(double y, double x);
 double asin(double x);
 double sin(double x);
