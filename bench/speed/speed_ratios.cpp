@@ -11,13 +11,16 @@
 // After the ratios it runs the `starling` executable of this build twice and prints each child's
 // peak resident memory (the whole process, as a user sees it): a `starling plan` of
 // christmas-ref (target < 100 MB) and one of a scenario with 5,000 small threats (target
-// < 200 MB, and seconds). The comparison with 0.1.0 is a separate program run side by side:
-// tools/bench-vs-0.1.0.sh.
+// < 200 MB, and seconds). Then one SPSO run against 0.1.0, as tools/bench-vs-0.1.0.sh measures
+// it (when that script has built 0.1.0 in ../old-0.1.0, or STARLING_OLD names a 0.1.0 tree;
+// target >= 3.5), and paper-table1 on two threads against one (target >= 1.85). Everything of
+// issue 14 is printed by this one program; the script also compares the other optimizers.
 //
 //   build/release/bench/speed_ratios [--benchmark_repetitions=5]
 //
 // With repetitions, the ratios use the medians.
 
+#include "child_runs.hpp"
 #include "support/bench_data.hpp"
 
 #include "starling/algorithms/register.hpp"
@@ -32,18 +35,12 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <vector>
 
 using namespace starling;
@@ -198,57 +195,27 @@ class RatioReporter : public benchmark::ConsoleReporter {
     std::map<std::string, double> medians_, singles_;
 };
 
-// `starling plan SCENARIO` as a child process of GNU time (Debian's `time`): its peak resident
-// memory and wall time, or nothing when it failed. Not the child's rusage as this process sees
-// it: Linux counts into a child's peak the memory of the process it was spawned from (this
-// one, with a benchmark's DEM and libpagmo), while GNU time is a small process of its own.
-struct ChildPeak {
-    double megabytes = 0.0;
-    double seconds = 0.0;
-    bool feasible = false;
-};
-std::optional<ChildPeak> plan_peak(const std::filesystem::path& scenario) {
+// `starling plan SCENARIO`'s peak memory; exit code 3 is a plan whose best path is infeasible
+// (the 5,000 threats and their danger distance cover much of the map): still a whole run.
+std::optional<bench::ChildPeak> plan_peak(const std::filesystem::path& scenario) {
     const auto temporary = std::filesystem::temp_directory_path();
     const auto out = temporary / "starling-speed-plan";
-    const auto measured = temporary / "starling-speed-plan.time";
-    std::vector<std::string> words{
-        "/usr/bin/time",     "-f",   "%M %e",           "-o",    measured.string(),
-        STARLING_EXECUTABLE, "plan", scenario.string(), "--out", out.string()};
-    std::vector<char*> argv;
-    for (auto& w : words)
-        argv.push_back(w.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    pid_t child = 0;
-    const int spawned = posix_spawn(&child, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) return std::nullopt;
-    int status = 0;
-    if (waitpid(child, &status, 0) != child) return std::nullopt;
+    auto peak =
+        bench::peak_of({STARLING_EXECUTABLE, "plan", scenario.string(), "--out", out.string()},
+                       (temporary / "starling-speed-plan.time").string());
     std::filesystem::remove_all(out);
-    // 3: the plan ran and its best path is infeasible (the 5,000 threats and their danger
-    // distance cover much of the map); still a whole run, which is what is measured.
-    if (!WIFEXITED(status) || (WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 3))
-        return std::nullopt;
-    // GNU time writes "Command exited with non-zero status 3" first in that case.
-    std::ifstream in(measured);
-    std::string text((std::istreambuf_iterator<char>(in)), {});
-    std::istringstream last(text.substr(text.find_last_of('\n', text.size() - 2) + 1));
-    double kibibytes = 0.0, seconds = 0.0;
-    if (!(last >> kibibytes >> seconds)) return std::nullopt;
-    return ChildPeak{kibibytes * 1024.0 / 1e6, seconds, WEXITSTATUS(status) == 0};
+    if (!peak || (peak->exit_code != 0 && peak->exit_code != 3)) return std::nullopt;
+    return peak;
 }
 
 void print_memory() {
     std::cout << "\npeak resident memory of `starling plan` (whole process, this build)\n";
-    const auto line = [](const std::string& what, const std::optional<ChildPeak>& peak,
+    const auto line = [](const std::string& what, const std::optional<bench::ChildPeak>& peak,
                          const std::string& target) {
         if (peak)
             std::cout << fmt::format("  {:<48} {:7.1f} MB in {:.2f} s, {} path   (target {})\n",
                                      what, peak->megabytes, peak->seconds,
-                                     peak->feasible ? "a feasible" : "an infeasible", target);
+                                     peak->exit_code == 0 ? "a feasible" : "an infeasible", target);
         else
             std::cout << fmt::format("  {:<48}     n/a   (the plan failed)\n", what);
     };
@@ -258,6 +225,95 @@ void print_memory() {
         std::cout << "  christmas-ref: n/a (../shared/data/ChrismasTerrain.tif not found)\n";
     line("5,000 small threats, synthetic-1, safe mode", plan_peak(threat_scenario(5000)),
          "< 200 MB, seconds");
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// One SPSO run on christmas-ref at the paper's settings, this build against 0.1.0, as
+// tools/bench-vs-0.1.0.sh measures it: the CPU time of a 1-run and an 11-run experiment on one
+// thread, in alternating order; their difference over 10 is a run without the start-up.
+void print_against_0_1_0(int repetitions) {
+    const char* tree = std::getenv("STARLING_OLD");
+    const std::filesystem::path old_binary =
+        std::filesystem::path(tree ? tree : STARLING_SOURCE_DIR "/../old-0.1.0") /
+        "build/release/bin/starling";
+    std::cout << "\none SPSO run, christmas-ref, 500 x 200, this build against 0.1.0 (4db663e)\n";
+    if (!have_shared_dem()) {
+        std::cout << "  n/a (../shared/data/ChrismasTerrain.tif not found)\n";
+        return;
+    }
+    if (!std::filesystem::exists(old_binary)) {
+        std::cout << fmt::format(
+            "  n/a ({} not found: `bash tools/bench-vs-0.1.0.sh` builds it; "
+            "STARLING_OLD names another 0.1.0 tree)\n",
+            old_binary.string());
+        return;
+    }
+    const auto folder = std::filesystem::temp_directory_path() / "starling-speed-vs-0.1.0";
+    std::filesystem::create_directories(folder);
+    const auto experiment = [&](std::size_t runs) {
+        const auto file = folder / fmt::format("spso-{}.yaml", runs);
+        std::ofstream(file) << "name: spso-" << runs << "\nseed: 2021\nruns: " << runs
+                            << "\ntermination: {iterations: 200}\nproblems:\n"
+                               "  - {name: uav-path, label: christmas-ref, scenario: "
+                            << source_scenario("christmas-ref").string()
+                            << "}\nalgorithms:\n"
+                               "  - {name: spso, population: 500, update: asynchronous}\n";
+        return file.string();
+    };
+    const std::string one = experiment(1), many = experiment(11);
+    const auto cpu = [&](const std::string& binary, const std::string& file) {
+        const auto out = (folder / "out").string();
+        const auto run = bench::run_child({binary, "run", file, "--out", out, "-j", "1", "-q"});
+        std::filesystem::remove_all(out);
+        return run && run->exit_code == 0 ? run->cpu_seconds : -1.0;
+    };
+    std::vector<double> ours, theirs;
+    for (int r = 0; r < repetitions; ++r)
+        for (const bool old_first : {r % 2 == 1, r % 2 == 0}) {
+            const std::string binary = old_first ? old_binary.string() : STARLING_EXECUTABLE;
+            const double a = cpu(binary, one), b = cpu(binary, many);
+            if (a < 0.0 || b < 0.0) {
+                std::cout << fmt::format("  n/a ({} failed on {})\n", binary, many);
+                return;
+            }
+            (old_first ? theirs : ours).push_back((b - a) / 10.0);
+        }
+    const double o = median(theirs), n = median(ours);
+    std::cout << fmt::format(
+        "  {:<48} {:7.2f}   (target >= 3.5; {:.4f} s against {:.4f} s CPU "
+        "per run, median of {})\n",
+        "0.1.0 / this build", o / n, o, n, repetitions);
+    std::filesystem::remove_all(folder);
+}
+
+// paper-table1 (320 runs) on one thread and on two, wall time, one after the other.
+void print_threads() {
+    std::cout << "\nconfigs/experiments/paper-table1.yaml, 2 threads against 1 (wall time)\n";
+    if (!have_shared_dem()) {
+        std::cout << "  n/a (../shared/data/ChrismasTerrain.tif not found)\n";
+        return;
+    }
+    const std::string config = STARLING_SOURCE_DIR "/configs/experiments/paper-table1.yaml";
+    const auto out = (std::filesystem::temp_directory_path() / "starling-speed-threads").string();
+    double wall[2] = {0.0, 0.0};
+    for (const int threads : {1, 2}) {
+        std::filesystem::remove_all(out);
+        const auto run = bench::run_child({STARLING_EXECUTABLE, "run", config, "--out", out,
+                                           "--threads", std::to_string(threads), "-q"});
+        if (!run || run->exit_code != 0) {
+            std::cout << "  n/a (the run failed)\n";
+            return;
+        }
+        wall[threads - 1] = run->wall_seconds;
+    }
+    std::filesystem::remove_all(out);
+    std::cout << fmt::format("  {:<48} {:7.2f}   (target >= 1.85; {:.1f} s against {:.1f} s)\n",
+                             "1 thread / 2 threads", wall[0] / wall[1], wall[0], wall[1]);
 }
 
 }  // namespace
@@ -281,6 +337,8 @@ int main(int argc, char** argv) {
     benchmark::RunSpecifiedBenchmarks(&reporter);
     reporter.print_ratios();
     print_memory();
+    print_against_0_1_0(3);
+    print_threads();
     benchmark::Shutdown();
     return 0;
 }
