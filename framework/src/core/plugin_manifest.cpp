@@ -2,15 +2,16 @@
 
 #include "starling/core/error.hpp"
 #include "starling/core/plugin.hpp"
+#include "starling/core/random.hpp"
 #include "starling/version_config.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <mutex>
 
@@ -22,25 +23,14 @@ using nlohmann::json;
 
 constexpr int manifest_format = 1;
 
-// What identifies the library a manifest was written from: its size and a 64-bit FNV-1a hash
-// of its bytes (a change detector, not a defence: the library is the code that runs, and it is
-// checked as any plugin is when it is opened).
+// What identifies the library a manifest was written from: its size and the 64-bit FNV-1a hash
+// of its bytes (random.hpp's, the one the seeds use; a change detector, not a defence: the
+// library is the code that runs, and it is checked as any plugin is when it is opened).
 json fingerprint_of(const std::string& library) {
     std::ifstream in(library, std::ios::binary);
     if (!in) throw Error(fmt::format("plugin {}: cannot be read", library));
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
-    std::uint64_t size = 0;
-    std::array<char, 1 << 16> block{};
-    while (in) {
-        in.read(block.data(), std::streamsize(block.size()));
-        const auto got = std::size_t(in.gcount());
-        for (std::size_t i = 0; i < got; ++i) {
-            hash ^= std::uint8_t(block[i]);
-            hash *= 0x100000001b3ULL;
-        }
-        size += got;
-    }
-    return {{"size", size}, {"fnv1a64", fmt::format("{:016x}", hash)}};
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    return {{"size", bytes.size()}, {"fnv1a64", fmt::format("{:016x}", fnv1a64(bytes))}};
 }
 
 json stamp() {
