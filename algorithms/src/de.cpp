@@ -5,6 +5,8 @@
 #include "starling/core/registry.hpp"
 
 #include <limits>
+#include <span>
+#include <vector>
 
 namespace starling::algorithms {
 
@@ -44,6 +46,7 @@ void De::optimize(Run& run) const {
 
     Matrix trials(D, NN);
     std::vector<Fitness> trial_f(N);
+    std::vector<double> crossover_draws(static_cast<std::size_t>(D));
     while (!run.should_stop()) {
         for (std::size_t i = 0; i < N; ++i) {
             // Three distinct indices, all different from i.
@@ -59,9 +62,13 @@ void De::optimize(Run& run) const {
             while (r3 == i || r3 == r1 || r3 == r2);
             const auto ii = Eigen::Index(i);
             const auto forced = Eigen::Index(rng.below(std::uint64_t(D)));
-            for (Eigen::Index d = 0; d < D; ++d) {
+            // The crossover's draws, one per coordinate but the forced one, in one block: the
+            // same numbers in the same order as drawing each where it is compared.
+            const std::span<double> draws(crossover_draws.data(), std::size_t(D) - 1);
+            rng.uniform(draws);
+            for (Eigen::Index d = 0, next = 0; d < D; ++d) {
                 double v = X(d, ii);
-                if (d == forced || rng.uniform() < CR) {
+                if (d == forced || draws[std::size_t(next++)] < CR) {
                     v = X(d, Eigen::Index(r1)) +
                         F * (X(d, Eigen::Index(r2)) - X(d, Eigen::Index(r3)));
                     if (v < box.lower[d])

@@ -108,7 +108,11 @@ void Random::uniform(std::span<double> out) {
 
 std::uint64_t Random::below(std::uint64_t n) {
     // Rejection from the largest multiple of n: exact and portable.
-    const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % n);
+    if (n != below_n_) {
+        below_n_ = n;
+        below_limit_ = ~std::uint64_t{0} - (~std::uint64_t{0} % n);
+    }
+    const std::uint64_t limit = below_limit_;
     std::uint64_t v;
     do {
         v = engine_();

@@ -74,6 +74,10 @@ class Random {
 
   private:
     Mt19937_64 engine_;
+    // below()'s rejection limit for the last n asked for: optimizers ask for the same n again and
+    // again (a population's size), and the limit costs a 64-bit division.
+    std::uint64_t below_n_ = 0;
+    std::uint64_t below_limit_ = 0;
 };
 
 // 64-bit FNV-1a of a string: a stable, platform-independent hash for names.
