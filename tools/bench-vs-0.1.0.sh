@@ -11,7 +11,8 @@
 # 1 + RUNS runs (one thread). Their CPU-time difference over RUNS is the cost of one run without
 # the start-up (loading the DEM), on a shared machine where wall time is noise. Prints the
 # medians and their ratio. The 0.1.0 tree is built once, in ../old-0.1.0 (a git worktree of
-# this repository, release preset); STARLING_OLD overrides where it lives.
+# this repository, release preset); STARLING_OLD overrides where it lives, STARLING_NEW which
+# starling is "this build" (bench/speed_ratios passes its own).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 repetitions=${1:-5}
@@ -20,7 +21,7 @@ shift $(($# < 2 ? $# : 2))
 algorithms=("$@")
 ((${#algorithms[@]})) || algorithms=(spso)
 old_tree=${STARLING_OLD:-$here/../old-0.1.0}
-new_bin=$here/build/release/bin/starling
+new_bin=${STARLING_NEW:-$here/build/release/bin/starling}
 old_bin=$old_tree/build/release/bin/starling
 scenario=$here/configs/scenarios/christmas-ref.yaml
 shared_dem=$here/../shared/data/ChrismasTerrain.tif

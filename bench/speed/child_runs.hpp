@@ -23,16 +23,18 @@ struct ChildRun {
     double wall_seconds = 0.0;
 };
 
-// Runs words[0] with arguments words[1...], its standard output discarded; nothing when it
-// could not be started.
-inline std::optional<ChildRun> run_child(std::vector<std::string> words) {
+// Runs words[0] with arguments words[1...], its standard output written to `stdout_file`
+// (discarded by default); nothing when it could not be started.
+inline std::optional<ChildRun> run_child(std::vector<std::string> words,
+                                         const std::string& stdout_file = "/dev/null") {
     std::vector<char*> argv;
     for (auto& w : words)
         argv.push_back(w.data());
     argv.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
     const auto start = std::chrono::steady_clock::now();
     pid_t child = 0;
     const int spawned = posix_spawn(&child, argv[0], &actions, nullptr, argv.data(), environ);

@@ -11,10 +11,10 @@
 // After the ratios it runs the `starling` executable of this build twice and prints each child's
 // peak resident memory (the whole process, as a user sees it): a `starling plan` of
 // christmas-ref (target < 100 MB) and one of a scenario with 5,000 small threats (target
-// < 200 MB, and seconds). Then one SPSO run against 0.1.0, as tools/bench-vs-0.1.0.sh measures
-// it (when that script has built 0.1.0 in ../old-0.1.0, or STARLING_OLD names a 0.1.0 tree;
-// target >= 3.5), and paper-table1 on two threads against one (target >= 1.85). Everything of
-// issue 14 is printed by this one program; the script also compares the other optimizers.
+// < 200 MB, and seconds). Then one SPSO run against 0.1.0, by tools/bench-vs-0.1.0.sh with this
+// build's starling (when that script has built 0.1.0 in ../old-0.1.0, or STARLING_OLD names a
+// 0.1.0 tree; target >= 3.5), and paper-table1 on two threads against one (target >= 1.85).
+// Everything of issue 14 is printed by this one program.
 //
 //   build/release/bench/speed_ratios [--benchmark_repetitions=5]
 //
@@ -227,16 +227,10 @@ void print_memory() {
          "< 200 MB, seconds");
 }
 
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-// One SPSO run on christmas-ref at the paper's settings, this build against 0.1.0, as
-// tools/bench-vs-0.1.0.sh measures it: the CPU time of a 1-run and an 11-run experiment on one
-// thread, in alternating order; their difference over 10 is a run without the start-up.
-void print_against_0_1_0(int repetitions) {
+// One SPSO run on christmas-ref at the paper's settings, this build against 0.1.0: what
+// tools/bench-vs-0.1.0.sh measures (3 repetitions), run with this build's starling, when that
+// script has built 0.1.0 (or STARLING_OLD names a 0.1.0 tree). Its last line is the figure.
+void print_against_0_1_0() {
     const char* tree = std::getenv("STARLING_OLD");
     const std::filesystem::path old_binary =
         std::filesystem::path(tree ? tree : STARLING_SOURCE_DIR "/../old-0.1.0") /
@@ -253,42 +247,20 @@ void print_against_0_1_0(int repetitions) {
             old_binary.string());
         return;
     }
-    const auto folder = std::filesystem::temp_directory_path() / "starling-speed-vs-0.1.0";
-    std::filesystem::create_directories(folder);
-    const auto experiment = [&](std::size_t runs) {
-        const auto file = folder / fmt::format("spso-{}.yaml", runs);
-        std::ofstream(file) << "name: spso-" << runs << "\nseed: 2021\nruns: " << runs
-                            << "\ntermination: {iterations: 200}\nproblems:\n"
-                               "  - {name: uav-path, label: christmas-ref, scenario: "
-                            << source_scenario("christmas-ref").string()
-                            << "}\nalgorithms:\n"
-                               "  - {name: spso, population: 500, update: asynchronous}\n";
-        return file.string();
-    };
-    const std::string one = experiment(1), many = experiment(11);
-    const auto cpu = [&](const std::string& binary, const std::string& file) {
-        const auto out = (folder / "out").string();
-        const auto run = bench::run_child({binary, "run", file, "--out", out, "-j", "1", "-q"});
-        std::filesystem::remove_all(out);
-        return run && run->exit_code == 0 ? run->cpu_seconds : -1.0;
-    };
-    std::vector<double> ours, theirs;
-    for (int r = 0; r < repetitions; ++r)
-        for (const bool old_first : {r % 2 == 1, r % 2 == 0}) {
-            const std::string binary = old_first ? old_binary.string() : STARLING_EXECUTABLE;
-            const double a = cpu(binary, one), b = cpu(binary, many);
-            if (a < 0.0 || b < 0.0) {
-                std::cout << fmt::format("  n/a ({} failed on {})\n", binary, many);
-                return;
-            }
-            (old_first ? theirs : ours).push_back((b - a) / 10.0);
-        }
-    const double o = median(theirs), n = median(ours);
-    std::cout << fmt::format(
-        "  {:<48} {:7.2f}   (target >= 3.5; {:.4f} s against {:.4f} s CPU "
-        "per run, median of {})\n",
-        "0.1.0 / this build", o / n, o, n, repetitions);
-    std::filesystem::remove_all(folder);
+    ::setenv("STARLING_NEW", STARLING_EXECUTABLE, 1);
+    const auto printed = std::filesystem::temp_directory_path() / "starling-speed-vs-0.1.0.txt";
+    const auto run = bench::run_child(
+        {"/bin/bash", STARLING_SOURCE_DIR "/tools/bench-vs-0.1.0.sh", "3", "10"}, printed.string());
+    std::ifstream in(printed);
+    std::string line, last;
+    while (std::getline(in, line))
+        if (!line.empty()) last = line;
+    std::filesystem::remove(printed);
+    if (!run || run->exit_code != 0 || last.empty()) {
+        std::cout << "  n/a (tools/bench-vs-0.1.0.sh failed)\n";
+        return;
+    }
+    std::cout << last << "   (target >= 3.5: the speed-up)\n";
 }
 
 // paper-table1 (320 runs) on one thread and on two, wall time, one after the other.
@@ -337,7 +309,7 @@ int main(int argc, char** argv) {
     benchmark::RunSpecifiedBenchmarks(&reporter);
     reporter.print_ratios();
     print_memory();
-    print_against_0_1_0(3);
+    print_against_0_1_0();
     print_threads();
     benchmark::Shutdown();
     return 0;

@@ -302,4 +302,52 @@ nlohmann::json to_json(const ComponentInfo& info) {
     return {{"name", info.name}, {"summary", info.summary}, {"parameters", params}};
 }
 
+namespace {
+
+ParameterType parameter_type_named(const std::string& name) {
+    for (const auto type : {ParameterType::boolean, ParameterType::integer, ParameterType::real,
+                            ParameterType::text, ParameterType::choice, ParameterType::real_list})
+        if (to_string(type) == name) return type;
+    throw Error(fmt::format("unknown parameter type '{}'", name));
+}
+
+ParameterValue value_of_type(ParameterType type, const nlohmann::json& j) {
+    switch (type) {
+        case ParameterType::boolean:
+            return j.get<bool>();
+        case ParameterType::integer:
+            return j.get<std::int64_t>();
+        case ParameterType::real:
+            return j.get<double>();
+        case ParameterType::text:
+        case ParameterType::choice:
+            return j.get<std::string>();
+        case ParameterType::real_list:
+            return j.get<std::vector<double>>();
+    }
+    throw Error("unknown parameter type");
+}
+
+}  // namespace
+
+ParameterSpec parameter_spec_from_json(const nlohmann::json& j) {
+    ParameterSpec spec;
+    spec.name = j.at("name").get<std::string>();
+    spec.type = parameter_type_named(j.at("type").get<std::string>());
+    spec.help = j.at("help").get<std::string>();
+    if (!j.at("required").get<bool>())
+        spec.default_value = value_of_type(spec.type, j.at("default"));
+    if (j.contains("min")) spec.min = j.at("min").get<double>();
+    if (j.contains("max")) spec.max = j.at("max").get<double>();
+    if (j.contains("choices")) spec.choices = j.at("choices").get<std::vector<std::string>>();
+    return spec;
+}
+
+ComponentInfo component_info_from_json(const nlohmann::json& j) {
+    ComponentInfo info{j.at("name").get<std::string>(), j.at("summary").get<std::string>(), {}};
+    for (const nlohmann::json& p : j.at("parameters"))
+        info.parameters.push_back(parameter_spec_from_json(p));
+    return info;
+}
+
 }  // namespace starling

@@ -120,21 +120,10 @@ std::optional<LoadedPlugin> load(const std::filesystem::path& file, Registry& re
         throw Error(refusal);
     }
 
-    // Register into a copy first, so a collision half-way leaves the registry untouched.
-    Registry trial = registry;
-    const std::string previous_origin = registry.origin();
-    trial.set_origin(path);
-    try {
-        d->register_components(trial);
-    } catch (const std::exception& e) {
-        // Keep the library loaded: the trial registry's entries may point into it and are
-        // being destroyed now; unloading first could run their destructors from freed code.
-        throw Error(fmt::format("plugin {}: {}", path, e.what()));
-    }
-    trial.set_origin(previous_origin);
-    trial.add_plugin(path);
-    // Loaded libraries stay loaded (no dlclose): the registry holds functions that live in them.
-    registry = std::move(trial);
+    // On a failure the library stays loaded: the discarded copy's entries may point into it
+    // and are destroyed on the way out; unloading first could run their destructors from freed
+    // code. Loaded libraries stay loaded anyway (no dlclose): the registry holds their functions.
+    registry.add_plugin(path, d->register_components);
     return LoadedPlugin{path, d->name ? d->name : "", d->framework_version};
 }
 

@@ -82,61 +82,11 @@ json describe(const Registry& registry) {
 
 // ---- reading ------------------------------------------------------------------------------
 
-ParameterType parameter_type_named(const std::string& name) {
-    for (const auto type : {ParameterType::boolean, ParameterType::integer, ParameterType::real,
-                            ParameterType::text, ParameterType::choice, ParameterType::real_list})
-        if (to_string(type) == name) return type;
-    throw Error(fmt::format("unknown parameter type '{}'", name));
-}
-
-ParameterValue value_of_type(ParameterType type, const json& j) {
-    switch (type) {
-        case ParameterType::boolean:
-            return j.get<bool>();
-        case ParameterType::integer:
-            return j.get<std::int64_t>();
-        case ParameterType::real:
-            return j.get<double>();
-        case ParameterType::text:
-        case ParameterType::choice:
-            return j.get<std::string>();
-        case ParameterType::real_list:
-            return j.get<std::vector<double>>();
-    }
-    throw Error("unknown parameter type");
-}
-
-ParameterSpec spec_from(const json& j) {
-    ParameterSpec spec;
-    spec.name = j.at("name").get<std::string>();
-    spec.type = parameter_type_named(j.at("type").get<std::string>());
-    spec.help = j.at("help").get<std::string>();
-    if (!j.at("required").get<bool>())
-        spec.default_value = value_of_type(spec.type, j.at("default"));
-    if (j.contains("min")) spec.min = j.at("min").get<double>();
-    if (j.contains("max")) spec.max = j.at("max").get<double>();
-    if (j.contains("choices")) spec.choices = j.at("choices").get<std::vector<std::string>>();
-    return spec;
-}
-
-ComponentInfo info_from(const json& j) {
-    ComponentInfo info{j.at("name").get<std::string>(), j.at("summary").get<std::string>(), {}};
-    for (const json& p : j.at("parameters"))
-        info.parameters.push_back(spec_from(p));
-    return info;
-}
-
 RunDefaults run_defaults_from(const json& j) {
     RunDefaults d;
     d.constraints = parse_constraint_rule(j.at("constraints").get<std::string>());
     d.penalty_weight = j.at("penalty_weight").get<double>();
-    const std::string initialization = j.at("initialization").get<std::string>();
-    if (initialization != to_string(Initialization::uniform) &&
-        initialization != to_string(Initialization::problem))
-        throw Error(fmt::format("unknown initialization '{}'", initialization));
-    d.initialization = initialization == to_string(Initialization::problem)
-                           ? Initialization::problem
-                           : Initialization::uniform;
+    d.initialization = parse_initialization(j.at("initialization").get<std::string>());
     return d;
 }
 
@@ -174,23 +124,47 @@ class DeferredLibrary {
     mutable Registry components_;
 };
 
-// Adds the entries `described` lists to `registry`, each forwarding to `library`.
-void add_described(const json& described, const std::shared_ptr<const DeferredLibrary>& library,
-                   Registry& registry) {
+// The entries a manifest's "components" describe, each forwarding to `library`. Read whole
+// before any is registered, so that a malformed manifest is told apart from a name that
+// collides.
+struct DescribedEntries {
+    std::vector<AlgorithmEntry> algorithms;
+    std::vector<ProblemEntry> problems;
+    std::vector<EncodingEntry> encodings;
+    std::vector<OperatorEntry> operators;
+    std::vector<CommandEntry> commands;
+
+    void add_to(Registry& registry) const {
+        for (const auto& e : algorithms)
+            registry.add(e);
+        for (const auto& e : problems)
+            registry.add(e);
+        for (const auto& e : encodings)
+            registry.add(e);
+        for (const auto& e : operators)
+            registry.add(e);
+        for (const auto& e : commands)
+            registry.add(e);
+    }
+};
+
+DescribedEntries entries_described(const json& described,
+                                   const std::shared_ptr<const DeferredLibrary>& library) {
+    DescribedEntries out;
     for (const json& a : described.at("algorithms")) {
         AlgorithmEntry entry;
-        entry.info = info_from(a.at("info"));
+        entry.info = component_info_from_json(a.at("info"));
         entry.default_encoding = a.at("default_encoding").get<std::string>();
         entry.reference = a.at("reference").get<std::string>();
         entry.run_defaults = run_defaults_from(a.at("run_defaults"));
         entry.make = [library, name = entry.info.name](const ParameterSet& p, const Registry& r) {
             return library->components().algorithm(name).make(p, r);
         };
-        registry.add(std::move(entry));
+        out.algorithms.push_back(std::move(entry));
     }
     for (const json& pj : described.at("problems")) {
         ProblemEntry entry;
-        entry.info = info_from(pj.at("info"));
+        entry.info = component_info_from_json(pj.at("info"));
         entry.make = [library, name = entry.info.name](const ParameterSet& p,
                                                        const ProblemContext& c) {
             return library->components().problem(name).make(p, c);
@@ -199,24 +173,24 @@ void add_described(const json& described, const std::shared_ptr<const DeferredLi
             entry.default_label = [library, name = entry.info.name](const ParameterSet& p) {
                 return library->components().problem(name).default_label(p);
             };
-        registry.add(std::move(entry));
+        out.problems.push_back(std::move(entry));
     }
     for (const json& e : described.at("encodings")) {
         EncodingEntry entry;
-        entry.info = info_from(e.at("info"));
+        entry.info = component_info_from_json(e.at("info"));
         entry.make = [library, name = entry.info.name](const ParameterSet& p,
                                                        const EncodingContext& c) {
             return library->components().encoding(name).make(p, c);
         };
-        registry.add(std::move(entry));
+        out.encodings.push_back(std::move(entry));
     }
     for (const json& o : described.at("operators")) {
         OperatorEntry entry;
-        entry.info = info_from(o.at("info"));
+        entry.info = component_info_from_json(o.at("info"));
         entry.make = [library, name = entry.info.name](const ParameterSet& p) {
             return library->components().variation_operator(name).make(p);
         };
-        registry.add(std::move(entry));
+        out.operators.push_back(std::move(entry));
     }
     for (const json& c : described.at("commands")) {
         CommandEntry entry;
@@ -226,8 +200,9 @@ void add_described(const json& described, const std::shared_ptr<const DeferredLi
                                                  const Registry& r) {
             return library->components().find_command(name)->run(args, r);
         };
-        registry.add(std::move(entry));
+        out.commands.push_back(std::move(entry));
     }
+    return out;
 }
 
 }  // namespace
@@ -252,8 +227,9 @@ json make_plugin_manifest(const std::filesystem::path& library) {
 
     // The entries the manifest gives must be the plugin's own, value for value: read them back.
     Registry read_back;
-    read_back.set_origin(loaded->path);
-    add_described(manifest["components"], nullptr, read_back);
+    read_back.add_plugin(loaded->path, [&](Registry& r) {
+        entries_described(manifest["components"], nullptr).add_to(r);
+    });
     if (describe(read_back) != manifest["components"] || to_json(read_back) != to_json(registry))
         throw Error(
             fmt::format("plugin {}: its components do not survive being written to a "
@@ -278,26 +254,16 @@ std::optional<LoadedPlugin> register_from_manifest(const std::string& library, R
     } catch (const std::exception&) {
         return std::nullopt;  // unreadable or cut short: the library itself is the truth
     }
-    auto deferred = std::make_shared<const DeferredLibrary>(library, manifest_file.string(),
-                                                            manifest.at("components"));
+    DescribedEntries entries;
     try {
-        Registry alone;
-        add_described(manifest.at("components"), deferred, alone);
+        entries =
+            entries_described(manifest.at("components"),
+                              std::make_shared<const DeferredLibrary>(
+                                  library, manifest_file.string(), manifest.at("components")));
     } catch (const std::exception&) {
         return std::nullopt;  // a malformed entry: open the library instead
     }
-    // Into a copy first, so a collision half-way leaves the registry untouched (as a load does).
-    Registry trial = registry;
-    const std::string previous_origin = registry.origin();
-    trial.set_origin(library);
-    try {
-        add_described(manifest.at("components"), deferred, trial);
-    } catch (const std::exception& e) {
-        throw Error(fmt::format("plugin {}: {}", library, e.what()));
-    }
-    trial.set_origin(previous_origin);
-    trial.add_plugin(library);
-    registry = std::move(trial);
+    registry.add_plugin(library, [&](Registry& r) { entries.add_to(r); });
     return LoadedPlugin{library, manifest.at("plugin").get<std::string>(),
                         manifest.at("framework_version").get<std::string>()};
 }

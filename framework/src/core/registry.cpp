@@ -73,6 +73,19 @@ void Registry::add(OperatorEntry entry) {
 void Registry::add(CommandEntry entry) {
     add_entry(commands_, std::move(entry), "command", origin_);
 }
+void Registry::add_plugin(const std::string& file, const std::function<void(Registry&)>& add) {
+    Registry trial = *this;
+    trial.set_origin(file);
+    try {
+        add(trial);
+    } catch (const std::exception& e) {
+        throw Error(fmt::format("plugin {}: {}", file, e.what()));
+    }
+    trial.set_origin(origin_);
+    trial.plugins_.insert(file);
+    *this = std::move(trial);
+}
+
 void Registry::add(ExtensionEntry entry) {
     if (entry.kind.empty()) throw Error(fmt::format("an extension from {} has no kind", origin_));
     if (!entry.value)

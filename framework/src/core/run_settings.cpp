@@ -1,5 +1,9 @@
 #include "starling/core/run_settings.hpp"
 
+#include "starling/core/error.hpp"
+
+#include <fmt/format.h>
+
 namespace starling {
 
 const std::vector<std::string>& run_parameter_names() {
@@ -26,14 +30,18 @@ RunSettings run_settings(const ParameterSet& p) {
     RunSettings s;
     if (p.has("constraints")) s.constraints.rule = parse_constraint_rule(p.text("constraints"));
     if (p.has("penalty_weight")) s.constraints.penalty_weight = p.real("penalty_weight");
-    if (p.has("initialization"))
-        s.initialization = p.text("initialization") == "problem" ? Initialization::problem
-                                                                 : Initialization::uniform;
+    if (p.has("initialization")) s.initialization = parse_initialization(p.text("initialization"));
     return s;
 }
 
 std::string_view to_string(Initialization initialization) {
     return initialization == Initialization::problem ? "problem" : "uniform";
+}
+
+Initialization parse_initialization(std::string_view name) {
+    if (name == "problem") return Initialization::problem;
+    if (name == "uniform") return Initialization::uniform;
+    throw Error(fmt::format("unknown initialization '{}': expected one of uniform, problem", name));
 }
 
 }  // namespace starling

@@ -98,6 +98,10 @@ nlohmann::json to_json(const ParameterValue& value);
 nlohmann::json to_json(const ParameterSet& set);
 nlohmann::json to_json(const ParameterSpec& spec);
 nlohmann::json to_json(const ComponentInfo& info);
+// The inverses of the last two (plugin manifests read components back with them); they throw
+// on anything those do not write.
+ParameterSpec parameter_spec_from_json(const nlohmann::json& j);
+ComponentInfo component_info_from_json(const nlohmann::json& j);
 std::string format_value(const ParameterValue& value);
 
 }  // namespace starling

@@ -121,8 +121,12 @@ class Registry {
 
     // The plugin files whose components this registry holds.
     bool has_plugin(const std::string& file) const { return plugins_.count(file) != 0; }
-    void add_plugin(const std::string& file) { plugins_.insert(file); }
     const std::set<std::string>& plugins() const { return plugins_; }
+    // Adds what `add` registers as the plugin `file` (each entry's origin is the file), all or
+    // nothing: `add` works on a copy, which replaces this registry only when it returns, so a
+    // name that collides half-way leaves the registry as it was. Any exception comes back as a
+    // starling::Error that starts "plugin FILE: ". The plugin loader and plugin manifests use it.
+    void add_plugin(const std::string& file, const std::function<void(Registry&)>& add);
 
     // Where entries added from now on come from ("built-in", or a plugin's path).
     void set_origin(std::string origin) { origin_ = std::move(origin); }

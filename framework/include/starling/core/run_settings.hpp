@@ -43,5 +43,7 @@ std::vector<ParameterSpec> run_parameters(const RunDefaults& defaults);
 RunSettings run_settings(const ParameterSet& parameters);
 
 std::string_view to_string(Initialization initialization);
+// "uniform" or "problem"; throws starling::Error for anything else.
+Initialization parse_initialization(std::string_view name);
 
 }  // namespace starling
