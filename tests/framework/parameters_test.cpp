@@ -1,4 +1,7 @@
 #include "starling/core/parameters.hpp"
+#include "starling/core/run_settings.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <yaml-cpp/yaml.h>
 #include <catch2/catch.hpp>
@@ -69,4 +72,32 @@ TEST_CASE("YAML and command-line text are read as the spec's type", "[parameters
                     ConfigError);
     CHECK_THROWS_AS(parameter_from_yaml(*info.find("rate"), YAML::Load("[1, 2]"), where),
                     ConfigError);
+}
+
+TEST_CASE("a component's description read back from its JSON is the same description",
+          "[parameters]") {
+    const ComponentInfo info{
+        "every-type",
+        "one parameter of each type, required and defaulted",
+        {boolean_parameter("flag", true, "a boolean"),
+         integer_parameter("count", 7, 1, 1e7, "an integer with bounds"),
+         real_parameter("rate", 0.1, 0.0, {}, "a real bounded below only"),
+         real_parameter("tiny", 1e-300, {}, {}, "a real with no bounds"),
+         text_parameter("label", std::nullopt, "a required text"),
+         choice_parameter("rule", "deb", {"deb", "death", "penalty"}, "a choice"),
+         real_list_parameter("point", std::vector<double>{1.5, -2.0, 1.0 / 3.0}, "a list")}};
+    const nlohmann::json written = to_json(info);
+    const ComponentInfo read = component_info_from_json(written);
+    CHECK(to_json(read) == written);
+    REQUIRE(read.parameters.size() == info.parameters.size());
+    CHECK(std::get<double>(*read.find("rate")->default_value) == 0.1);  // every bit
+    CHECK(std::get<double>(*read.find("tiny")->default_value) == 1e-300);
+    CHECK_FALSE(read.find("label")->default_value.has_value());
+    CHECK_FALSE(read.find("rate")->max.has_value());
+
+    nlohmann::json unknown = written;
+    unknown["parameters"][0]["type"] = "complex";
+    CHECK_THROWS_WITH(component_info_from_json(unknown), Catch::Contains("complex"));
+    CHECK(parse_initialization("problem") == Initialization::problem);
+    CHECK_THROWS_WITH(parse_initialization("gaussian"), Catch::Contains("gaussian"));
 }
