@@ -4,13 +4,46 @@
 #include "detail/population.hpp"
 
 #include "starling/core/registry.hpp"
+#include "starling/core/vector_clones.hpp"
 
 #include <algorithm>
 #include <limits>
-#include <type_traits>
 #include <vector>
 
 namespace starling::algorithms {
+
+namespace {
+
+// The velocity and position update of one particle over its d coordinates, none of them
+// periodic: r holds its 2 d random numbers (r1, r2 of coordinate 0, then of coordinate 1, ...).
+// A loop the compiler vectorises (the clamp and the mirroring become blends), compiled for
+// AVX-512, AVX2 and the baseline with the same bits (vector_clones.hpp). A tenth of an SPSO run.
+// The arrays never overlap (restrict): without that promise GCC needs more run-time overlap
+// checks than it is willing to make, and leaves the loop scalar.
+STARLING_FLOATING_CLONES void move_particle(double* __restrict x, double* __restrict v,
+                                            const double* __restrict p,
+                                            const double* __restrict best,
+                                            const double* __restrict r,
+                                            const double* __restrict lower,
+                                            const double* __restrict upper,
+                                            const double* __restrict limit, double w, double c1,
+                                            double c2, std::ptrdiff_t d) {
+    for (std::ptrdiff_t k = 0; k < d; ++k) {
+        const double r1 = r[2 * k], r2 = r[2 * k + 1];
+        const double xk = x[k];
+        double vk = w * v[k] + c1 * r1 * (p[k] - xk) + c2 * r2 * (best[k] - xk);
+        vk = std::clamp(vk, -limit[k], limit[k]);
+        double moved = xk + vk;
+        if (moved < lower[k] || moved > upper[k]) {
+            vk = -vk;  // "velocity mirroring": it moves back next time
+            moved = std::clamp(moved, lower[k], upper[k]);
+        }
+        v[k] = vk;
+        x[k] = moved;
+    }
+}
+
+}  // namespace
 
 std::vector<ParameterSpec> Pso::parameters() {
     return {
@@ -40,8 +73,8 @@ Pso::Settings::Settings(const ParameterSet& p)
       asynchronous(p.text("update") == "asynchronous") {}
 
 // One function of about 80 lines, on purpose: it is the paper's loop (algorithm 1, and the
-// public code's asynchronous variant) read top to bottom, and `move` is a lambda over the
-// swarm's arrays so the hot loop compiles to straight-line code. spso_plus.cpp's Swarm is the
+// public code's asynchronous variant) read top to bottom; `step` is a lambda over the swarm's
+// arrays, and the hot loop is move_particle. spso_plus.cpp's Swarm is the
 // same loop with its mechanisms, split into phases.
 void Pso::optimize(Run& run) const {
     const auto D = Eigen::Index(run.dimension());
@@ -66,8 +99,8 @@ void Pso::optimize(Run& run) const {
     // are drawn in one block, in the order the loop uses them (r1, r2 for coordinate 0, then
     // coordinate 1, ...): the same numbers as drawing them one at a time, only cheaper. The
     // coordinates an encoding declares periodic (an angle spanning one turn) are pulled the
-    // short way round and wrapped instead of mirrored; the loop without them, the usual case, is
-    // compiled on its own (`Periodic` false) so that it stays straight-line code.
+    // short way round and wrapped instead of mirrored; without them, the usual case, the whole
+    // particle goes through move_particle.
     std::vector<double> draws(std::size_t(2 * D));
     const double c1 = settings_.c1, c2 = settings_.c2;
     const double* lower = box.lower.data();
@@ -76,44 +109,40 @@ void Pso::optimize(Run& run) const {
     const std::vector<char> periodic =
         detail::periodic_flags(std::size_t(D), run.encoding().periodic_coordinates());
     const bool any_periodic = std::find(periodic.begin(), periodic.end(), 1) != periodic.end();
-    auto move = [&](Eigen::Index i, double w, auto with_periodic) {
-        constexpr bool Periodic = decltype(with_periodic)::value;
+    auto step = [&](Eigen::Index i, double w) {
         rng.uniform(draws);
         const double* r = draws.data();
         double* x_i = X.col(i).data();
         double* v_i = V.col(i).data();
         const double* p_i = P.col(i).data();
         const double* best = global.data();
+        if (!any_periodic) {
+            move_particle(x_i, v_i, p_i, best, r, lower, upper, limit, w, c1, c2, D);
+            return;
+        }
         for (Eigen::Index d = 0; d < D; ++d) {
             const double r1 = r[2 * d], r2 = r[2 * d + 1];
             const double xd = x_i[d];
-            if constexpr (Periodic) {
-                if (periodic[std::size_t(d)]) {
-                    const double period = upper[d] - lower[d];
-                    double v = w * v_i[d] + c1 * r1 * detail::around(p_i[d] - xd, period) +
-                               c2 * r2 * detail::around(best[d] - xd, period);
-                    v = std::clamp(v, -limit[d], limit[d]);
-                    v_i[d] = v;
-                    x_i[d] = detail::wrapped(xd + v, lower[d], period);
-                    continue;
-                }
+            if (periodic[std::size_t(d)]) {
+                const double period = upper[d] - lower[d];
+                double v = w * v_i[d] + c1 * r1 * detail::around(p_i[d] - xd, period) +
+                           c2 * r2 * detail::around(best[d] - xd, period);
+                v = std::clamp(v, -limit[d], limit[d]);
+                v_i[d] = v;
+                x_i[d] = detail::wrapped(xd + v, lower[d], period);
+                continue;
             }
+            // move_particle's update, for this one coordinate.
             double v = w * v_i[d] + c1 * r1 * (p_i[d] - xd) + c2 * r2 * (best[d] - xd);
             v = std::clamp(v, -limit[d], limit[d]);
             double x = xd + v;
             if (x < lower[d] || x > upper[d]) {
-                v = -v;  // "velocity mirroring": it moves back next time
+                v = -v;
                 x = std::clamp(x, lower[d], upper[d]);
             }
             v_i[d] = v;
             x_i[d] = x;
         }
-    };
-    auto step = [&](Eigen::Index i, double w) {
-        if (any_periodic)
-            move(i, w, std::true_type{});
-        else
-            move(i, w, std::false_type{});
     };
 
     double w = settings_.inertia;

@@ -1,4 +1,5 @@
 #include "starling/core/random.hpp"
+#include "starling/core/vector_clones.hpp"
 #include "starling/core/vector_math.hpp"
 
 #include <algorithm>
@@ -16,17 +17,8 @@ constexpr std::uint64_t upper_mask = 0xFFFFFFFF80000000ULL;  // the high 33 bits
 constexpr std::uint64_t lower_mask = 0x7FFFFFFFULL;
 constexpr std::uint64_t init_multiplier = 6364136223846793005ULL;
 
-// The block loops are integer shifts, masks and exact conversions: every instruction set gives
-// the same bits, so they are compiled for several and the loader picks the machine's (GCC's
-// function multi-versioning). Elsewhere they are compiled once, for the baseline; so with Clang
-// (the fuzzing build), whose version 14 refuses clones of a member declared without them.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__) && \
-    !defined(__SANITIZE_ADDRESS__)
-#define STARLING_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
-#else
-#define STARLING_VECTOR_CLONES
-#endif
-
+// The block loops are integer shifts, masks and exact conversions: they are compiled for
+// several instruction sets, each giving the same bits (vector_clones.hpp).
 inline std::uint64_t twist(std::uint64_t current, std::uint64_t next, std::uint64_t far) {
     const std::uint64_t y = (current & upper_mask) | (next & lower_mask);
     return far ^ (y >> 1) ^ ((0 - (y & 1)) & matrix_a);
@@ -39,7 +31,7 @@ Mt19937_64::Mt19937_64(std::uint64_t seed) {
         state_[i] = init_multiplier * (state_[i - 1] ^ (state_[i - 1] >> 62)) + i;
 }
 
-STARLING_VECTOR_CLONES void Mt19937_64::refill() {
+STARLING_INTEGER_CLONES void Mt19937_64::refill() {
     constexpr std::size_t n = state_size, m = shift_m;
     std::uint64_t* x = state_.data();
     // Three loops with no dependence inside each, so each vectorises: [0, n - m) reads the old
@@ -82,7 +74,7 @@ namespace {
 // 21 and low 32 bits, each written into the mantissa of a double with a fixed exponent (2^84
 // and 2^52) and the exponent's value subtracted: both steps are exact, and so is the sum, the
 // integer itself (below 2^53); the scaling by 2^-53 is exact too. The loop vectorises.
-STARLING_VECTOR_CLONES void to_unit_block(const std::uint64_t* words, double* out, std::size_t n) {
+STARLING_INTEGER_CLONES void to_unit_block(const std::uint64_t* words, double* out, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint64_t bits53 = words[i] >> 11;
         const double high = std::bit_cast<double>((bits53 >> 32) | 0x4530000000000000ULL) - 0x1p84;
