@@ -20,14 +20,11 @@ namespace {
 // AVX-512, AVX2 and the baseline with the same bits (vector_clones.hpp). A tenth of an SPSO run.
 // The arrays never overlap (restrict): without that promise GCC needs more run-time overlap
 // checks than it is willing to make, and leaves the loop scalar.
-STARLING_FLOATING_CLONES void move_particle(double* __restrict x, double* __restrict v,
-                                            const double* __restrict p,
-                                            const double* __restrict best,
-                                            const double* __restrict r,
-                                            const double* __restrict lower,
-                                            const double* __restrict upper,
-                                            const double* __restrict limit, double w, double c1,
-                                            double c2, std::ptrdiff_t d) {
+STARLING_FLOATING_CLONES void move_particle(
+    double* __restrict x, double* __restrict v, const double* __restrict p,
+    const double* __restrict best, const double* __restrict r, const double* __restrict lower,
+    const double* __restrict upper, const double* __restrict limit, double w, double c1, double c2,
+    std::ptrdiff_t d) {
     for (std::ptrdiff_t k = 0; k < d; ++k) {
         const double r1 = r[2 * k], r2 = r[2 * k + 1];
         const double xk = x[k];

@@ -14,8 +14,7 @@ namespace {
 // the same bits (vector_clones.hpp; IEEE sqrt is correctly rounded). Each evaluation's.
 STARLING_FLOATING_CLONES void segment_lengths(const double* __restrict x,
                                               const double* __restrict y, double* __restrict dx,
-                                              double* __restrict dy,
-                                              double* __restrict horizontal,
+                                              double* __restrict dy, double* __restrict horizontal,
                                               std::size_t segments) {
     for (std::size_t s = 0; s < segments; ++s) {
         const double sx = x[s + 1] - x[s], sy = y[s + 1] - y[s];
