@@ -9,3 +9,10 @@ add_test(NAME "framework: includes follow the layers"
 # The same bits on every machine: no code whose results feed a run calls glibc's varying libm.
 add_test(NAME "framework: results use the portable math functions"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_portable_math.py ${PROJECT_SOURCE_DIR})
+# The same bits with the AVX2 and AVX-512 versions of a loop: no fused multiply-add anywhere.
+add_test(NAME "framework: no fused multiply-add in starling's machine code"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_no_fused_multiply_add.sh
+                 $<TARGET_FILE:starling> $<TARGET_FILE:starling_core>
+                 $<TARGET_FILE:starling_experiment> $<TARGET_FILE:starling_analysis>
+                 $<TARGET_FILE:starling_path_planning>
+                 $<TARGET_FILE:starling_path_planning_commands_plugin>)
