@@ -116,22 +116,31 @@ void SphericalChain::decode(std::span<const double> g, std::span<double> x) cons
     constexpr std::size_t block = 16;
     std::array<double, 2 * block> angles, sines, cosines;
     double px = origin_[0], py = origin_[1], pz = k_ == 3 ? origin_[2] : 0.0;
+    std::size_t in_chain = 0;  // the point's place in its chain: a counter, not a division
     for (std::size_t first = 0; first < points_; first += block) {
         const std::size_t count = std::min(block, points_ - first);
         const std::size_t per_point = k_ - 1;  // the angles of a point follow its radius
-        for (std::size_t p = 0; p < count; ++p)
-            for (std::size_t a = 0; a < per_point; ++a)
-                angles[p * per_point + a] = g[(first + p) * k_ + 1 + a];
+        // Copied with the point dimension known: with it variable, GCC made the copy of each
+        // point's angles a call to memcpy.
+        if (k_ == 3)
+            for (std::size_t p = 0; p < count; ++p) {
+                angles[2 * p] = g[(first + p) * 3 + 1];
+                angles[2 * p + 1] = g[(first + p) * 3 + 2];
+            }
+        else
+            for (std::size_t p = 0; p < count; ++p)
+                angles[p] = g[(first + p) * 2 + 1];
         const std::size_t n = count * per_point;
         vector_math::sincos(std::span(angles.data(), n), std::span(sines.data(), n),
                             std::span(cosines.data(), n));
         for (std::size_t p = 0; p < count; ++p) {
             const std::size_t i = (first + p) * k_;
-            if ((first + p) % chain_length_ == 0) {  // a chain starts at the origin
+            if (in_chain == 0) {  // a chain starts at the origin
                 px = origin_[0];
                 py = origin_[1];
                 pz = k_ == 3 ? origin_[2] : 0.0;
             }
+            if (++in_chain == chain_length_) in_chain = 0;
             const std::size_t azimuth = p * per_point + per_point - 1;
             const double sin_phi = sines[azimuth], cos_phi = cosines[azimuth];
             const double along_x = reference ? sin_phi : cos_phi;

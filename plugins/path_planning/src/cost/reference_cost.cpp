@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace starling::path_planning {
@@ -203,7 +204,10 @@ bool ReferenceCost::load_plane(std::span<const double> x) const {
         // or rounds only across a power of two, where both give the same integer.
         // Off the grid the public code would fail to index H: the path is infeasible.
         if (!(X >= 0.5 && X < max_column + 0.5 && Y >= 0.5 && Y < max_row + 0.5)) return false;
-        const auto column = std::size_t(X + 0.5), row = std::size_t(Y + 0.5);
+        // Through a signed integer: the values are far below 2^63, and x86-64 converts to a
+        // signed one in one instruction, to an unsigned one with a test and a branch.
+        const auto column = std::size_t(std::int64_t(X + 0.5));
+        const auto row = std::size_t(std::int64_t(Y + 0.5));
         ground_index_[k] = (row - 1) * columns + column - 1;
         // The DEM is megabytes read at scattered places: ask for the line now, so that the
         // threat cost, which needs no height, runs while it arrives.
