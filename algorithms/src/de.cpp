@@ -3,12 +3,37 @@
 #include "detail/population.hpp"
 
 #include "starling/core/registry.hpp"
+#include "starling/core/vector_clones.hpp"
 
 #include <limits>
 #include <span>
 #include <vector>
 
 namespace starling::algorithms {
+
+namespace {
+
+// The binomial crossover of DE/rand/1 over n coordinates that are not the forced one: each takes
+// the mutant a + F (b - c) where its draw is below CR, else keeps x; a mutant beyond a bound
+// goes halfway from x to it. Written without branches, so that the compiler vectorises it (the
+// draws make the branches of the scalar loop unpredictable), compiled for AVX-512, AVX2 and the
+// baseline with the same bits (vector_clones.hpp): each coordinate gets the value the
+// branches would give.
+STARLING_FLOATING_CLONES void cross(double* __restrict trial, const double* __restrict x,
+                                    const double* __restrict a, const double* __restrict b,
+                                    const double* __restrict c, const double* __restrict draws,
+                                    const double* __restrict lower, const double* __restrict upper,
+                                    double F, double CR, std::ptrdiff_t n) {
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const double xk = x[k];
+        const double mutant = a[k] + F * (b[k] - c[k]);
+        const double below = 0.5 * (lower[k] + xk), above = 0.5 * (upper[k] + xk);
+        const double inside = mutant < lower[k] ? below : (mutant > upper[k] ? above : mutant);
+        trial[k] = draws[k] < CR ? inside : xk;
+    }
+}
+
+}  // namespace
 
 std::vector<ParameterSpec> De::parameters() {
     return {
@@ -61,23 +86,28 @@ void De::optimize(Run& run) const {
                 r3 = std::size_t(rng.below(N));
             while (r3 == i || r3 == r1 || r3 == r2);
             const auto ii = Eigen::Index(i);
-            const auto forced = Eigen::Index(rng.below(std::uint64_t(D)));
+            const auto forced = std::ptrdiff_t(rng.below(std::uint64_t(D)));
             // The crossover's draws, one per coordinate but the forced one, in one block: the
             // same numbers in the same order as drawing each where it is compared.
             const std::span<double> draws(crossover_draws.data(), std::size_t(D) - 1);
             rng.uniform(draws);
-            for (Eigen::Index d = 0, next = 0; d < D; ++d) {
-                double v = X(d, ii);
-                if (d == forced || draws[std::size_t(next++)] < CR) {
-                    v = X(d, Eigen::Index(r1)) +
-                        F * (X(d, Eigen::Index(r2)) - X(d, Eigen::Index(r3)));
-                    if (v < box.lower[d])
-                        v = 0.5 * (box.lower[d] + X(d, ii));
-                    else if (v > box.upper[d])
-                        v = 0.5 * (box.upper[d] + X(d, ii));
-                }
-                trials(d, ii) = v;
-            }
+            double* trial = trials.col(ii).data();
+            const double* x = X.col(ii).data();
+            const double* a = X.col(Eigen::Index(r1)).data();
+            const double* b = X.col(Eigen::Index(r2)).data();
+            const double* c = X.col(Eigen::Index(r3)).data();
+            const double* lower = box.lower.data();
+            const double* upper = box.upper.data();
+            // Coordinates before the forced one use draws 0 .., those after it the rest; the
+            // forced one always takes the mutant (a draw of 0 is below any CR > 0, and CR = 0
+            // must still take it, hence its own call with CR above every draw).
+            const std::ptrdiff_t after = forced + 1;
+            const double zero_draw = 0.0;
+            cross(trial, x, a, b, c, draws.data(), lower, upper, F, CR, forced);
+            cross(trial + forced, x + forced, a + forced, b + forced, c + forced, &zero_draw,
+                  lower + forced, upper + forced, F, 1.0, 1);
+            cross(trial + after, x + after, a + after, b + after, c + after, draws.data() + forced,
+                  lower + after, upper + after, F, CR, D - after);
         }
         const std::size_t evaluated = run.evaluate(trials, trial_f);
         for (std::size_t i = 0; i < evaluated; ++i) {
