@@ -14,6 +14,19 @@ namespace starling::algorithms {
 
 namespace {
 
+// The update of one coordinate that is not periodic: velocity, its limit, position, and
+// "velocity mirroring" at a bound (the velocity turns, so it moves back next time).
+inline void move_coordinate(double& x, double& v, double p, double best, double r1, double r2,
+                            double lower, double upper, double limit, double w, double c1,
+                            double c2) {
+    const double velocity =
+        std::clamp(w * v + c1 * r1 * (p - x) + c2 * r2 * (best - x), -limit, limit);
+    const double moved = x + velocity;
+    const bool outside = moved < lower || moved > upper;
+    v = outside ? -velocity : velocity;
+    x = outside ? std::clamp(moved, lower, upper) : moved;
+}
+
 // The velocity and position update of one particle over its d coordinates, none of them
 // periodic: r holds its 2 d random numbers (r1, r2 of coordinate 0, then of coordinate 1, ...).
 // A loop the compiler vectorises (the clamp and the mirroring become blends), compiled for
@@ -25,19 +38,9 @@ STARLING_FLOATING_CLONES void move_particle(
     const double* __restrict best, const double* __restrict r, const double* __restrict lower,
     const double* __restrict upper, const double* __restrict limit, double w, double c1, double c2,
     std::ptrdiff_t d) {
-    for (std::ptrdiff_t k = 0; k < d; ++k) {
-        const double r1 = r[2 * k], r2 = r[2 * k + 1];
-        const double xk = x[k];
-        double vk = w * v[k] + c1 * r1 * (p[k] - xk) + c2 * r2 * (best[k] - xk);
-        vk = std::clamp(vk, -limit[k], limit[k]);
-        double moved = xk + vk;
-        if (moved < lower[k] || moved > upper[k]) {
-            vk = -vk;  // "velocity mirroring": it moves back next time
-            moved = std::clamp(moved, lower[k], upper[k]);
-        }
-        v[k] = vk;
-        x[k] = moved;
-    }
+    for (std::ptrdiff_t k = 0; k < d; ++k)
+        move_coordinate(x[k], v[k], p[k], best[k], r[2 * k], r[2 * k + 1], lower[k], upper[k],
+                        limit[k], w, c1, c2);
 }
 
 }  // namespace
@@ -129,16 +132,8 @@ void Pso::optimize(Run& run) const {
                 x_i[d] = detail::wrapped(xd + v, lower[d], period);
                 continue;
             }
-            // move_particle's update, for this one coordinate.
-            double v = w * v_i[d] + c1 * r1 * (p_i[d] - xd) + c2 * r2 * (best[d] - xd);
-            v = std::clamp(v, -limit[d], limit[d]);
-            double x = xd + v;
-            if (x < lower[d] || x > upper[d]) {
-                v = -v;
-                x = std::clamp(x, lower[d], upper[d]);
-            }
-            v_i[d] = v;
-            x_i[d] = x;
+            move_coordinate(x_i[d], v_i[d], p_i[d], best[d], r1, r2, lower[d], upper[d], limit[d],
+                            w, c1, c2);
         }
     };
 
