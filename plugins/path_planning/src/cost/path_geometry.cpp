@@ -1,30 +1,9 @@
 #include "starling/path_planning/cost/path_geometry.hpp"
 
-#include "starling/core/vector_clones.hpp"
-
 #include <algorithm>
 #include <cmath>
 
 namespace starling::path_planning {
-
-namespace {
-
-// Each segment's horizontal components and length: a loop of its own, so that the compiler
-// takes the square roots on the vector units, compiled for AVX-512, AVX2 and the baseline with
-// the same bits (vector_clones.hpp; IEEE sqrt is correctly rounded). Each evaluation's.
-STARLING_FLOATING_CLONES void segment_lengths(const double* __restrict x,
-                                              const double* __restrict y, double* __restrict dx,
-                                              double* __restrict dy, double* __restrict horizontal,
-                                              std::size_t segments) {
-    for (std::size_t s = 0; s < segments; ++s) {
-        const double sx = x[s + 1] - x[s], sy = y[s + 1] - y[s];
-        dx[s] = sx;
-        dy[s] = sy;
-        horizontal[s] = std::sqrt(sx * sx + sy * sy);
-    }
-}
-
-}  // namespace
 
 PathGeometry::PathGeometry(std::size_t points)
     : x(points),
@@ -51,10 +30,14 @@ void PathGeometry::load_plane(const std::array<double, 3>& start, std::span<cons
     x[last] = goal[0];
     y[last] = goal[1];
     agl[last] = goal[2];
-    segment_lengths(x.data(), y.data(), dx.data(), dy.data(), horizontal.data(), last);
-    for (std::size_t s = 0; s < last; ++s)
+    for (std::size_t s = 0; s < last; ++s) {
+        const double sx = x[s + 1] - x[s], sy = y[s + 1] - y[s];
+        dx[s] = sx;
+        dy[s] = sy;
+        horizontal[s] = std::sqrt(sx * sx + sy * sy);
         box[s] = {std::min(x[s], x[s + 1]), std::max(x[s], x[s + 1]), std::min(y[s], y[s + 1]),
                   std::max(y[s], y[s + 1])};
+    }
     for (std::size_t g = 0; g < group_box.size(); ++g) {
         const std::size_t first = g * segments_per_group;
         const std::size_t end = std::min(first + segments_per_group, last);
