@@ -22,7 +22,7 @@ target_compile_options(starling_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 # Two flags for the same bits on every machine, and for speed:
 # - -ffp-contract=off: GCC's default in C++ fuses a * b + c into one multiply-add wherever the
 #   target has FMA, which rounds once instead of twice. The baseline x86-64 has none, but a
-#   function compiled for AVX-512 (core/vector_clones.hpp) or a -march=native build does.
+#   function compiled for AVX-512 (core/vector_versions.hpp) or a -march=native build does.
 # - -fno-math-errno: nothing in starling reads errno after a math function. Without it GCC keeps
 #   a branch and a libm call behind every sqrt, for errno's sake, and vectorises no loop that
 #   takes one. IEEE sqrt is correctly rounded either way: the same bits.

@@ -33,6 +33,7 @@ add_library(starling_core SHARED
   src/core/encodings/hyperspherical.cpp
   src/core/encodings/register.cpp
   src/core/vector_math.cpp
+  src/core/vector_versions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
 # Vector sines and cosines (SLEEF's deterministic functions, starling/core/vector_math.hpp): on

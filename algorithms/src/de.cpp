@@ -3,7 +3,7 @@
 #include "detail/population.hpp"
 
 #include "starling/core/registry.hpp"
-#include "starling/core/vector_clones.hpp"
+#include "starling/core/vector_versions.hpp"
 
 #include <limits>
 #include <span>
@@ -15,23 +15,41 @@ namespace {
 
 // The binomial crossover of DE/rand/1 over n coordinates that are not the forced one: each takes
 // the mutant a + F (b - c) where its draw is below CR, else keeps x; a mutant beyond a bound
-// goes halfway from x to it. Written without branches, so that the compiler vectorises it (the
-// draws make the branches of the scalar loop unpredictable), compiled for AVX-512, AVX2 and the
-// baseline with the same bits (vector_clones.hpp): each coordinate gets the value the
-// branches would give.
-STARLING_FLOATING_CLONES void cross(double* __restrict trial, const double* __restrict x,
-                                    const double* __restrict a, const double* __restrict b,
-                                    const double* __restrict c, const double* __restrict draws,
-                                    const double* __restrict lower, const double* __restrict upper,
-                                    double F, double CR, std::ptrdiff_t n) {
+// goes halfway from x to it. Each coordinate gets the value the scalar branches would give, in
+// two loops the compiler vectorises: the arithmetic first, for every coordinate, then only
+// selections. (GCC vectorises no loop that computes in a branch: floating-point operations may
+// trap, so it does not compute them where the source does not, unless AVX-512's masks let it.)
+// halfway holds 2 n doubles of scratch.
+[[gnu::always_inline]] inline void cross_body(
+    double* __restrict trial, double* __restrict halfway, const double* __restrict x,
+    const double* __restrict a, const double* __restrict b, const double* __restrict c,
+    const double* __restrict draws, const double* __restrict lower, const double* __restrict upper,
+    double F, double CR, std::ptrdiff_t n) {
+    double* __restrict to_lower = halfway;
+    double* __restrict to_upper = halfway + n;
     for (std::ptrdiff_t k = 0; k < n; ++k) {
-        const double xk = x[k];
-        const double mutant = a[k] + F * (b[k] - c[k]);
-        const double below = 0.5 * (lower[k] + xk), above = 0.5 * (upper[k] + xk);
-        const double inside = mutant < lower[k] ? below : (mutant > upper[k] ? above : mutant);
-        trial[k] = draws[k] < CR ? inside : xk;
+        trial[k] = a[k] + F * (b[k] - c[k]);
+        to_lower[k] = 0.5 * (lower[k] + x[k]);
+        to_upper[k] = 0.5 * (upper[k] + x[k]);
+    }
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const double mutant = trial[k];
+        // Below lower a mutant is not above upper (lower <= upper): the order of the two
+        // selections does not matter.
+        double inside = mutant > upper[k] ? to_upper[k] : mutant;
+        inside = mutant < lower[k] ? to_lower[k] : inside;
+        trial[k] = draws[k] < CR ? inside : x[k];
     }
 }
+
+// cross: the body for AVX-512, AVX2 and the baseline, the same bits (vector_versions.hpp).
+STARLING_VECTOR_FUNCTION(cross, cross_body,
+                         (double* __restrict trial, double* __restrict halfway,
+                          const double* __restrict x, const double* __restrict a,
+                          const double* __restrict b, const double* __restrict c,
+                          const double* __restrict draws, const double* __restrict lower,
+                          const double* __restrict upper, double F, double CR, std::ptrdiff_t n),
+                         (trial, halfway, x, a, b, c, draws, lower, upper, F, CR, n))
 
 }  // namespace
 
@@ -72,6 +90,7 @@ void De::optimize(Run& run) const {
     Matrix trials(D, NN);
     std::vector<Fitness> trial_f(N);
     std::vector<double> crossover_draws(static_cast<std::size_t>(D));
+    std::vector<double> halfway_scratch(2 * static_cast<std::size_t>(D));
     while (!run.should_stop()) {
         for (std::size_t i = 0; i < N; ++i) {
             // Three distinct indices, all different from i.
@@ -103,11 +122,12 @@ void De::optimize(Run& run) const {
             // must still take it, hence its own call with CR above every draw).
             const std::ptrdiff_t after = forced + 1;
             const double zero_draw = 0.0;
-            cross(trial, x, a, b, c, draws.data(), lower, upper, F, CR, forced);
-            cross(trial + forced, x + forced, a + forced, b + forced, c + forced, &zero_draw,
-                  lower + forced, upper + forced, F, 1.0, 1);
-            cross(trial + after, x + after, a + after, b + after, c + after, draws.data() + forced,
-                  lower + after, upper + after, F, CR, D - after);
+            double* halfway = halfway_scratch.data();
+            cross(trial, halfway, x, a, b, c, draws.data(), lower, upper, F, CR, forced);
+            cross(trial + forced, halfway, x + forced, a + forced, b + forced, c + forced,
+                  &zero_draw, lower + forced, upper + forced, F, 1.0, 1);
+            cross(trial + after, halfway, x + after, a + after, b + after, c + after,
+                  draws.data() + forced, lower + after, upper + after, F, CR, D - after);
         }
         const std::size_t evaluated = run.evaluate(trials, trial_f);
         for (std::size_t i = 0; i < evaluated; ++i) {

@@ -4,7 +4,7 @@
 #include "detail/population.hpp"
 
 #include "starling/core/registry.hpp"
-#include "starling/core/vector_clones.hpp"
+#include "starling/core/vector_versions.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -29,11 +29,10 @@ inline void move_coordinate(double& x, double& v, double p, double best, double 
 
 // The velocity and position update of one particle over its d coordinates, none of them
 // periodic: r holds its 2 d random numbers (r1, r2 of coordinate 0, then of coordinate 1, ...).
-// A loop the compiler vectorises (the clamp and the mirroring become blends), compiled for
-// AVX-512, AVX2 and the baseline with the same bits (vector_clones.hpp). A tenth of an SPSO run.
-// The arrays never overlap (restrict): without that promise GCC needs more run-time overlap
-// checks than it is willing to make, and leaves the loop scalar.
-STARLING_FLOATING_CLONES void move_particle(
+// A loop the compiler vectorises (the clamp and the mirroring become blends). The arrays never
+// overlap (restrict): without that promise GCC needs more run-time overlap checks than it is
+// willing to make, and leaves the loop scalar.
+[[gnu::always_inline]] inline void move_particle_body(
     double* __restrict x, double* __restrict v, const double* __restrict p,
     const double* __restrict best, const double* __restrict r, const double* __restrict lower,
     const double* __restrict upper, const double* __restrict limit, double w, double c1, double c2,
@@ -42,6 +41,16 @@ STARLING_FLOATING_CLONES void move_particle(
         move_coordinate(x[k], v[k], p[k], best[k], r[2 * k], r[2 * k + 1], lower[k], upper[k],
                         limit[k], w, c1, c2);
 }
+
+// move_particle: the body for AVX-512, AVX2 and the baseline, the same bits
+// (vector_versions.hpp). A tenth of an SPSO run on two lanes, half that on eight.
+STARLING_VECTOR_FUNCTION(move_particle, move_particle_body,
+                         (double* __restrict x, double* __restrict v, const double* __restrict p,
+                          const double* __restrict best, const double* __restrict r,
+                          const double* __restrict lower, const double* __restrict upper,
+                          const double* __restrict limit, double w, double c1, double c2,
+                          std::ptrdiff_t d),
+                         (x, v, p, best, r, lower, upper, limit, w, c1, c2, d))
 
 }  // namespace
 

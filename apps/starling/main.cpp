@@ -5,6 +5,7 @@
 #include "starling/core/error.hpp"
 #include "starling/core/plugin_loader.hpp"
 #include "starling/core/vector_math.hpp"
+#include "starling/core/vector_versions.hpp"
 #include "starling/core/version.hpp"
 #ifdef STARLING_HAVE_MPI
 #include "starling/mpi_session.hpp"
@@ -115,6 +116,10 @@ int main(int argc, char** argv) {
         // Which vector unit the sines and cosines use; the results are the same on all of them.
         fmt::print("vector sincos: {} (SLEEF, the same bits on every width)\n",
                    starling::vector_math::name(starling::vector_math::selected_width()));
+        fmt::print(
+            "vector loops: {} (the PSO update, DE's crossover: the same bits on every "
+            "version)\n",
+            starling::vector_versions::name(starling::vector_versions::selected_version()));
         return 0;
     }
     const std::string command = args[0];

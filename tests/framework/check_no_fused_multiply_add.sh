@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The same bits on every machine: no fused multiply-add in starling's own machine code.
-# The parts compiled for AVX2 and AVX-512 (core/vector_clones.hpp) compute each lane with the
+# The parts compiled for AVX2 and AVX-512 (core/vector_versions.hpp) compute each lane with the
 # baseline's operations only if GCC fuses no a * b + c, which it would by default in C++ where
 # the target has FMA (GCC 12's avx512f clones do). CMakeLists.txt turns that off for every
 # target (-ffp-contract=off); this fails if a target loses the flag. SLEEF's own library is

@@ -1,10 +1,12 @@
 // Results on a machine with narrower vector units and without FMA: the same bits
 // (docs/performance.md, "The same numbers on other machines").
 //
-// Two things choose code by processor: starling's sines, cosines and arc tangents
-// (vector_math.hpp, STARLING_VECTOR_WIDTH picks the width) and glibc's libm, which picks variants
+// Three things choose code by processor: starling's sines, cosines and arc tangents
+// (vector_math.hpp, STARLING_VECTOR_WIDTH picks the width), the loops compiled for AVX2 and
+// AVX-512 (vector_versions.hpp: the PSO update, DE's crossover; the same variable picks their
+// baseline copies) and glibc's libm, which picks variants
 // with or without fused multiply-adds (GLIBC_TUNABLES=glibc.cpu.hwcaps=-FMA,... makes it pick
-// the ones a processor without them runs). With both at their narrowest this machine computes
+// the ones a processor without them runs). With all three at their narrowest this machine computes
 // what an x86-64 machine of 2003 would, and an experiment must give the same bytes.
 
 #include "path_planning_support.hpp"
@@ -87,4 +89,7 @@ TEST_CASE("an experiment gives the same bits with the narrowest vector units and
     // The narrow machine really was emulated: starling says which width it used.
     const Outcome version = run_starling("--version", folder, narrowest_machine);
     CHECK(version.out.find("vector sincos: sse2") != std::string::npos);
+    // And the loops compiled for several instruction sets ran their baseline copies
+    // (core/vector_versions.hpp), against this machine's widest.
+    CHECK(version.out.find("vector loops: baseline") != std::string::npos);
 }

@@ -1,6 +1,6 @@
 #include "starling/core/random.hpp"
-#include "starling/core/vector_clones.hpp"
 #include "starling/core/vector_math.hpp"
+#include "starling/core/vector_versions.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -18,7 +18,7 @@ constexpr std::uint64_t lower_mask = 0x7FFFFFFFULL;
 constexpr std::uint64_t init_multiplier = 6364136223846793005ULL;
 
 // The block loops are integer shifts, masks and exact conversions: they are compiled for
-// several instruction sets, each giving the same bits (vector_clones.hpp).
+// several instruction sets, each giving the same bits (vector_versions.hpp).
 inline std::uint64_t twist(std::uint64_t current, std::uint64_t next, std::uint64_t far) {
     const std::uint64_t y = (current & upper_mask) | (next & lower_mask);
     return far ^ (y >> 1) ^ ((0 - (y & 1)) & matrix_a);

@@ -1,0 +1,35 @@
+#include "starling/core/vector_versions.hpp"
+
+namespace starling::vector_versions {
+
+Version selected_version() {
+#if STARLING_HAS_VECTOR_VERSIONS
+    static const Version chosen = [] {
+        __builtin_cpu_init();
+        const vector_math::Width width = vector_math::selected_width();
+        // GCC's checks include the operating system's support for the wider registers.
+        if (width == vector_math::Width::avx512 && __builtin_cpu_supports("avx512f"))
+            return Version::avx512;
+        if (width >= vector_math::Width::avx && __builtin_cpu_supports("avx2"))
+            return Version::avx2;
+        return Version::baseline;
+    }();
+    return chosen;
+#else
+    return Version::baseline;
+#endif
+}
+
+std::string_view name(Version version) {
+    switch (version) {
+        case Version::baseline:
+            return "baseline";
+        case Version::avx2:
+            return "avx2";
+        case Version::avx512:
+            return "avx512";
+    }
+    return "unknown";
+}
+
+}  // namespace starling::vector_versions
