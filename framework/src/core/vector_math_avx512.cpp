@@ -7,24 +7,12 @@
 
 namespace starling::vector_math::detail {
 
-void sincos_avx(const double* angles, double* sines, double* cosines, std::size_t count);
-
 void sincos_avx512(const double* angles, double* sines, double* cosines, std::size_t count) {
-    auto eight = [](const double* a, double* s, double* c) {
+    in_lanes<8>(angles, sines, cosines, count, [](const double* a, double* s, double* c) {
         const Sleef___m512d_2 r = Sleef_cinz_sincosd8_u10avx512fnofma(_mm512_loadu_pd(a));
         _mm512_storeu_pd(s, r.x);
         _mm512_storeu_pd(c, r.y);
-    };
-    // A last part of at most 4 angles goes to the AVX kernel: the same bits, and half the work
-    // of a padded vector of 8 where the processor splits 512-bit operations in two (AMD's Zen 4).
-    // The chain's decode of 10 points (20 angles) is 8 + 8 + 4.
-    const std::size_t full = count - count % 8;
-    in_lanes<8>(angles, sines, cosines, full, eight);
-    if (count - full == 0) return;
-    if (count - full <= 4)
-        sincos_avx(angles + full, sines + full, cosines + full, count - full);
-    else
-        in_lanes<8>(angles + full, sines + full, cosines + full, count - full, eight);
+    });
 }
 
 void atan2_avx512(const double* y, const double* x, double* out, std::size_t count) {
