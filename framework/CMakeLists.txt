@@ -90,6 +90,10 @@ endforeach()
 add_library(starling_framework INTERFACE)
 target_link_libraries(starling_framework INTERFACE starling_core starling_experiment
                                                    starling_analysis)
+# A plugin built against starling, out of tree too, gets the project's -ffp-contract=off: with
+# -march=native or an AVX-512 copy (core/vector_versions.hpp) GCC would otherwise fuse its
+# a * b + c into one multiply-add, and its results would differ between machines.
+target_compile_options(starling_framework INTERFACE -ffp-contract=off)
 set_target_properties(starling_framework PROPERTIES EXPORT_NAME framework)
 add_library(starling::framework ALIAS starling_framework)
 
