@@ -10,9 +10,13 @@ add_test(NAME "framework: includes follow the layers"
 add_test(NAME "framework: results use the portable math functions"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_portable_math.py ${PROJECT_SOURCE_DIR})
 # The same bits with the AVX2 and AVX-512 versions of a loop: no fused multiply-add anywhere.
+set(starling_machine_code
+    $<TARGET_FILE:starling> $<TARGET_FILE:starling_core> $<TARGET_FILE:starling_experiment>
+    $<TARGET_FILE:starling_analysis> $<TARGET_FILE:starling_path_planning>
+    $<TARGET_FILE:starling_path_planning_commands_plugin>)
+if(TARGET starling_pagmo_plugin)  # the bridge's own code; Debian's libpagmo is not ours
+  list(APPEND starling_machine_code $<TARGET_FILE:starling_pagmo_plugin>)
+endif()
 add_test(NAME "framework: no fused multiply-add in starling's machine code"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_no_fused_multiply_add.sh
-                 $<TARGET_FILE:starling> $<TARGET_FILE:starling_core>
-                 $<TARGET_FILE:starling_experiment> $<TARGET_FILE:starling_analysis>
-                 $<TARGET_FILE:starling_path_planning>
-                 $<TARGET_FILE:starling_path_planning_commands_plugin>)
+                 ${starling_machine_code})
