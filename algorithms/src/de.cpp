@@ -117,9 +117,8 @@ void De::optimize(Run& run) const {
             const double* c = X.col(Eigen::Index(r3)).data();
             const double* lower = box.lower.data();
             const double* upper = box.upper.data();
-            // Coordinates before the forced one use draws 0 .., those after it the rest; the
-            // forced one always takes the mutant (a draw of 0 is below any CR > 0, and CR = 0
-            // must still take it, hence its own call with CR above every draw).
+            // Coordinates before the forced one use draws 0 .., those after it the rest. The
+            // forced one always takes the mutant: its call has a draw of 0 against a CR of 1.
             const std::ptrdiff_t after = forced + 1;
             const double zero_draw = 0.0;
             double* halfway = halfway_scratch.data();

@@ -131,8 +131,8 @@ void Pso::optimize(Run& run) const {
         }
         for (Eigen::Index d = 0; d < D; ++d) {
             const double r1 = r[2 * d], r2 = r[2 * d + 1];
-            const double xd = x_i[d];
             if (periodic[std::size_t(d)]) {
+                const double xd = x_i[d];
                 const double period = upper[d] - lower[d];
                 double v = w * v_i[d] + c1 * r1 * detail::around(p_i[d] - xd, period) +
                            c2 * r2 * detail::around(best[d] - xd, period);

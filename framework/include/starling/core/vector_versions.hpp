@@ -22,7 +22,7 @@
 // Elsewhere (Clang, whose version 14 refuses clones of a member declared without them; the
 // sanitizer build; other processors) there is one copy, for the baseline.
 
-#include "starling/core/vector_math.hpp"
+#include <string_view>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__) && \
     !defined(__SANITIZE_ADDRESS__)
